@@ -10,6 +10,7 @@ add_executable(rampart
   cmd_simulate.cpp
   cmd_validate.cpp
   cmd_report.cpp
+  cmd_design.cpp
   cli_support.cpp
 )
 target_link_libraries(rampart PRIVATE rampart::reports rampart::data rampart::design CLI11::CLI11 fmt::fmt)

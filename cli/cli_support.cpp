@@ -1,10 +1,24 @@
 #include "cli_support.h"
 
+#include <csignal>
+
 #include <cstdio>
 
 #include <rampart/data/atomic_file.h>
 
 namespace rampart::cli {
+
+namespace {
+std::atomic<bool> interrupted{false};
+extern "C" void on_sigint(int) { interrupted.store(true); }
+}  // namespace
+
+StopOnInterrupt::StopOnInterrupt() {
+  interrupted.store(false);
+  std::signal(SIGINT, on_sigint);
+}
+StopOnInterrupt::~StopOnInterrupt() { std::signal(SIGINT, SIG_DFL); }
+const std::atomic<bool>* StopOnInterrupt::flag() const { return &interrupted; }
 
 namespace {
 std::string& stored_command_line() {

@@ -1,6 +1,7 @@
 #pragma once
 // What every subcommand shares: the exact command line, exit codes, and writing a result
 // (stdout or an atomically written file).
+#include <atomic>
 #include <optional>
 #include <string>
 
@@ -15,6 +16,17 @@ const std::string& command_line();
 
 // Prints to stdout, or writes atomically to `path` when given.
 void emit(const std::string& text, const std::optional<std::string>& path);
+
+// Ctrl-C during a run: while a StopOnInterrupt lives, SIGINT sets flag() instead of killing
+// the process, so the run ends at its next sample and writes complete, partial files.
+class StopOnInterrupt {
+ public:
+  StopOnInterrupt();
+  ~StopOnInterrupt();
+  StopOnInterrupt(const StopOnInterrupt&) = delete;
+  StopOnInterrupt& operator=(const StopOnInterrupt&) = delete;
+  const std::atomic<bool>* flag() const;
+};
 
 // An option whose value is kept in a std::optional (CLI11 2.1 has no optional support by default).
 CLI::Option* add_optional(CLI::App& app, const std::string& name, std::optional<double>& target,

@@ -74,8 +74,11 @@ void write_report_and_say(const nlohmann::json& result, const std::filesystem::p
   } else if (kind == "upscale") {
     if (lambda) throw InputError("--lambda: an upscale result carries its own λ");
     r = reports::upscale_report(result, result_dir, command_line(), extras);
+  } else if (kind == "design") {
+    if (lambda) throw InputError("--lambda: a design result carries its own λ");
+    r = reports::design_run_report(result, result_dir, command_line(), extras);
   } else {
-    throw InputError(fmt::format("result kind '{}': allowed: hand-check, simulation, upscale", kind));
+    throw InputError(fmt::format("result kind '{}': allowed: hand-check, simulation, upscale, design", kind));
   }
   int pages = 0;
   auto files = reports::write_report(pdf, r, &pages);

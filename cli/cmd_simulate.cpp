@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <csignal>
 #include <cmath>
 #include <cstdio>
 
@@ -23,8 +22,6 @@ namespace rampart::cli {
 
 namespace {
 
-std::atomic<bool> interrupted{false};
-extern "C" void on_sigint(int) { interrupted.store(true); }
 
 std::string clock_text(double s) {
   if (!(s >= 0) || s > 1e6) return "?";
@@ -86,9 +83,8 @@ int run_simulate(const SimulateOptions& o) {
 
   const bool tty = !o.quiet && isatty(fileno(stderr));
   data::RunControl control;
-  interrupted.store(false);
-  std::signal(SIGINT, on_sigint);
-  control.stop = &interrupted;
+  StopOnInterrupt interrupt;
+  control.stop = interrupt.flag();
   if (tty) {
     control.progress = [](std::string_view phase, double t, double t_end, std::size_t n, double wall) {
       const double frac = t_end > 0 ? t / t_end : 0.0;
@@ -111,7 +107,6 @@ int run_simulate(const SimulateOptions& o) {
     };
   }
   const data::RunResult run = data::run_scenario(sc, seed, o.threads, control);
-  std::signal(SIGINT, SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
 
   reports::Provenance prov{command_line(), sc.name, sc.origin, reports::fnv1a64_hex(sc.text)};

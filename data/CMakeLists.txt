@@ -2,10 +2,12 @@
 # files: CSV tables, TOML cases, atomic writes. Validates input once, where it is read.
 find_package(tomlplusplus REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(Threads REQUIRED)
 
 file(GLOB_RECURSE rampart_embedded_inputs CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.toml
   ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/design/*.toml
   ${CMAKE_CURRENT_SOURCE_DIR}/peer/flume-a-settled.dump
   ${CMAKE_CURRENT_SOURCE_DIR}/peer/noise-floor.json
   ${CMAKE_CURRENT_SOURCE_DIR}/validation.toml
@@ -32,11 +34,14 @@ add_library(rampart_data
   src/scenario.cpp
   src/scenario_build.cpp
   src/scenario_run.cpp
+  src/design_case.cpp
+  src/design_run.cpp
+  src/job_runner.cpp
   src/vtk_snapshot.cpp
   src/validation_plan.cpp
   ${rampart_embedded_cpp}
 )
 add_library(rampart::data ALIAS rampart_data)
 target_include_directories(rampart_data PUBLIC include)
-target_link_libraries(rampart_data PUBLIC rampart::design rampart::engine PRIVATE fmt::fmt tomlplusplus::tomlplusplus CGAL::CGAL)
+target_link_libraries(rampart_data PUBLIC rampart::design rampart::engine PRIVATE Threads::Threads fmt::fmt tomlplusplus::tomlplusplus CGAL::CGAL)
 rampart_configure_target(rampart_data)

@@ -8,6 +8,7 @@ add_library(rampart_reports
   src/hand_check_output.cpp
   src/calibration_output.cpp
   src/simulation_output.cpp
+  src/design_output.cpp
   src/validation.cpp
   src/document_qt.cpp
   src/design_report.cpp

@@ -18,6 +18,7 @@ add_executable(rampart_tests
   data/test_liggghts_dump.cpp
   data/test_triangle_mesh.cpp
   data/test_scenario.cpp
+  data/test_design_case.cpp
   reports/test_report.cpp
   reports/test_validation.cpp
   engine/test_single_contact.cpp

@@ -147,4 +147,11 @@ RunResult run_scenario(const Scenario& sc, std::uint64_t seed, int threads, cons
   return out;
 }
 
+design::SummaryOptions summary_options(const Scenario& sc) {
+  design::SummaryOptions o;
+  o.late_window_s = sc.late_window_s;
+  o.arrival_threshold_N = sc.arrival_threshold_N;
+  return o;
+}
+
 }  // namespace rampart::data

@@ -1,5 +1,10 @@
 #include <rampart/design/similitude.h>
 
+#include <numbers>
+
+#include <rampart/design/froude.h>
+#include <rampart/engine/drag.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -77,6 +82,27 @@ Similitude make_similitude(double lambda, double density_ratio) {
                                  format_value(density_ratio)));
   }
   return {lambda, density_ratio};
+}
+
+std::string reynolds_regime(double re) {
+  if (re < 1.0) return "Stokes";
+  if (re < 1.0e3) return "transitional";
+  if (re < 2.0e5) return "Newton";
+  return "drag crisis";
+}
+
+FlowNumbers flow_numbers(double v, double h, double d, double rho_s, double E, double phi_deg, double g, double rho_a,
+                         double mu_a) {
+  FlowNumbers n;
+  n.Fr = froude_number(v, h, FroudeDefinition::plain, std::nullopt, g);
+  n.h_over_d = h / d;
+  const double shear_rate = v / h;
+  n.savage = rho_s * d * d * shear_rate * shear_rate / ((rho_s - rho_a) * g * h * std::tan(phi_deg * std::numbers::pi / 180.0));
+  n.cauchy = rho_s * v * v / E;
+  n.grain_reynolds = rho_a * v * d / mu_a;
+  n.drag_to_weight = 0.75 * rho_a / rho_s * engine::sphere_drag_coefficient(n.grain_reynolds) * v * v / (g * d);
+  n.reynolds_regime = reynolds_regime(n.grain_reynolds);
+  return n;
 }
 
 }  // namespace rampart::design

@@ -89,12 +89,14 @@ void Simulation::State::rebuild_neighbors() {
   ncx = cells_along(xlo, xhi);
   ncz = cells_along(zlo, zhi);
   if (spec.periodic_y) {
-    ncy = std::max(1, static_cast<int>(ly / cs));
+    // Across a periodic width the cells keep the interaction size: the coarsening above is for
+    // particles spread far along x and z, and must not leave fewer than 3 cells across y.
+    ncy = std::max(1, static_cast<int>(ly / cell_size));
     if (ncy < 3) {
       throw InputError(fmt::format(
           "periodic width {} m is less than 3 neighbour cells of {} m (2 x largest radius + skin); allowed: a "
           "periodic width of at least {} m",
-          format_value(ly), format_value(cs), format_value(3 * cs)));
+          format_value(ly), format_value(cell_size), format_value(3 * cell_size)));
     }
   } else {
     ncy = cells_along(ylo, yhi);

@@ -43,7 +43,7 @@ std::string unit_of(const std::string& key) {
 Table results_table(const std::vector<ResultRow>& rows, std::optional<double> lambda, std::vector<CsvRow>& csv,
                     const std::string& section) {
   Table t;
-  t.header = {"quantity", "key", "unit", "model scale"};
+  t.header = {"quantity", "key", "unit", lambda ? "model scale" : "value"};
   if (lambda) t.header.push_back(fmt::format("prototype (λ = {})", num(*lambda)));
   t.column_weights = lambda ? std::vector<double>{3.2, 2.4, 0.8, 1.3, 1.6} : std::vector<double>{3.2, 2.4, 0.8, 1.3};
   const auto sim = design::make_similitude(lambda.value_or(1.0), 1.0);
@@ -574,6 +574,229 @@ ReportOutput upscale_report(const json& u, const std::filesystem::path& result_d
       "keep the contact-stiffness (Cauchy) number when the material is the same, nor the grain Reynolds number (air drag).",
       "Densities scale by the given ratio only; a different material at prototype scale needs its own friction and restitution.",
   }));
+  return out;
+}
+
+ReportOutput design_run_report(const json& j, const std::filesystem::path& result_dir, const std::string& report_command,
+                               const ReportExtras& extras) {
+  if (j.value("kind", std::string()) != "design") throw InputError("not a design result (kind != design)");
+  ReportOutput out;
+  Document& d = out.doc;
+  const auto& cs = j.at("case");
+  const auto& in = j.at("inputs");
+  const auto& md = j.at("model");
+  const double lambda = j.at("lambda").get<double>();
+  const double wf = md.at("width_factor").get<double>();
+  const std::string case_name = cs.value("name", std::string("?"));
+  const bool quick = j.value("quick", false);
+  const auto g = [&](const json& o, const char* k) { return o.contains(k) && o[k].is_number() ? o[k].get<double>() : std::nan(""); };
+  const auto band = [&](const char* k) { return j.at(k); };
+  const auto bt = [&](const json& b) {
+    if (!b["mean"].is_number()) return std::string("—");
+    return fmt::format("{} ({} … {})", num(b["mean"].get<double>()), num(b["min"].get<double>()), num(b["max"].get<double>()));
+  };
+  d.title = quick ? "Barrier design report — QUICK design run (indicative)" : "Barrier design report — design run";
+  d.title_block = title_block(j, case_name,
+                              fmt::format("rigid, {} m high × {} m wide, {} load cell(s)", num(g(in, "barrier_height_m")),
+                                          num(g(in, "barrier_width_m")), in.value("load_cells", 1)),
+                              lambda, extras);
+  d.title_block.push_back({"Case file and checksum", fmt::format("{} (FNV-1a 64: {})", cs.value("origin", std::string()),
+                                                                 cs.value("checksum_fnv1a64", std::string()))});
+  d.title_block.push_back({"Source of the case", cs.value("source", std::string())});
+  d.title_block.push_back({"Report command", report_command});
+  d.footer = fmt::format("Rampart {} — {} — design run at 1:{}{}", j.value("rampart_version", std::string("?")), case_name, num(lambda),
+                         quick ? " (QUICK)" : "");
+
+  d.blocks.push_back(heading("1 Design values (prototype scale)"));
+  Table dv;
+  dv.header = {"quantity", "value", "unit", "basis", "DEM seed band × γ"};
+  dv.column_weights = {2.2, 1.4, 0.7, 2.2, 2.4};
+  dv.rows.push_back({"design load F_d", num(g(j, "design_load_N")), "N", j.value("design_load_basis", std::string()), bt(j["design_load_band_N"])});
+  dv.rows.push_back({"design base moment M_d", num(g(j, "design_moment_Nm")), "N·m", j.value("design_moment_basis", std::string()),
+                     bt(j["design_moment_band_Nm"])});
+  d.blocks.push_back(table_block(dv, fmt::format("Rule {}: F_d = γ·max(primary analytical model, DEM {}), γ = {}",
+                                                 in.value("design_rule", std::string()),
+                                                 in.value("design_rule", std::string()) == "mean_k_sigma"
+                                                     ? fmt::format("mean + {}·s", num(g(in, "k_sigma")))
+                                                     : std::string("seed mean"),
+                                                 num(g(in, "partial_factor")))));
+  out.csv_rows.push_back({"design", "design_load_N", "N", g(j, "design_load_N") / (std::pow(lambda, 3) * wf), g(j, "design_load_N")});
+  out.csv_rows.push_back({"design", "design_moment_Nm", "N*m", g(j, "design_moment_Nm") / (std::pow(lambda, 4) * wf), g(j, "design_moment_Nm")});
+  if (!j["warnings"].empty()) {
+    std::vector<std::string> w;
+    for (const auto& x : j["warnings"]) w.push_back(x.get<std::string>());
+    d.blocks.push_back(paragraph("Warnings:"));
+    d.blocks.push_back(bullets(w));
+  }
+
+  d.blocks.push_back(heading("2 Inputs"));
+  Table it;
+  it.header = {"input", "value", "unit"};
+  it.column_weights = {3, 1.6, 1};
+  const auto add = [&](const char* label, const char* key, const char* unit) {
+    if (in.contains(key) && in[key].is_number()) it.rows.push_back({label, num(in[key].get<double>()), unit});
+  };
+  add("slope", "slope_deg", "°");
+  add("channel width", "channel_width_m", "m");
+  add("channel depth (side walls)", "channel_depth_m", "m");
+  add("release reservoir length", "release_length_m", "m");
+  add("run-out, gate to barrier", "runout_m", "m");
+  add("release mass", "release_mass_kg", "kg");
+  add("particle density", "particle_density_kg_per_m3", "kg/m³");
+  add("bulk density", "bulk_density_kg_per_m3", "kg/m³");
+  add("grain diameter", "grain_diameter_m", "m");
+  add("Coulomb friction (particles, walls)", "friction", "-");
+  add("friction angle", "friction_angle_deg", "°");
+  add("restitution", "restitution", "-");
+  add("rolling resistance (cdt)", "rolling_resistance", "-");
+  add("cohesion energy density (sjkr)", "cohesion_energy_J_per_m3", "J/m³");
+  add("contact modulus E* = k_n/d, as measured", "contact_modulus_Pa", "Pa");
+  add("barrier height", "barrier_height_m", "m");
+  add("barrier width", "barrier_width_m", "m");
+  d.blocks.push_back(table_block(it, "Prototype scale, as in the case file"));
+  Table mt;
+  mt.header = {"reduced DEM model", "value"};
+  mt.column_weights = {3, 3};
+  mt.rows = {{"scale", fmt::format("1:{} (λ = {})", num(lambda), num(lambda))},
+             {"modelled width", fmt::format("{} m at model scale ({}; loads × {})", num(g(md, "modelled_width_m")),
+                                            in["slice_width_m"].is_number() ? "a periodic slice of the channel" : "the full channel",
+                                            num(wf))},
+             {"grains", fmt::format("{} spheres of {} m (real grains ÷ λ: {} m; coarse-graining × {})", md.value("particles", 0),
+                                    num(g(md, "d_model_m")), num(g(md, "d_geometric_m")), num(g(md, "coarse_graining_factor")))},
+             {"stiffness", fmt::format("rule {}: E* = {} Pa, k_n = {} N/m", in.value("stiffness_rule", std::string()),
+                                       num(g(md, "contact_modulus_Pa")), num(g(md, "stiffness_N_per_m")))},
+             {"seeds, wall time", fmt::format("{}, {} s ({} thread(s) each)", in.value("seeds", 0), num(g(md, "wall_s")),
+                                              md.value("threads_per_seed", 1))},
+             {"flow at impact for the analytical models", j["impact"].value("source", std::string())}};
+  d.blocks.push_back(table_block(mt));
+
+  d.blocks.push_back(heading("3 Method"));
+  d.blocks.push_back(paragraph(
+      "The case is modelled at 1:λ with the geometry divided by λ and the same densities, friction and restitution; the grains "
+      "are coarse-grained to the particle budget with the released mass kept, and the linear contact stiffness is k_n = E*·d "
+      "with E* chosen by the stiffness rule. The DEM runs with several seeds; every output is upscaled by Froude similitude "
+      "(Geosciences 2022 Table 5):"));
+  d.blocks.push_back(formula("F^{*} = λ^{3}·F,  M^{*} = λ^{4}·M,  p^{*} = λ·p,  v^{*} = √λ·v,  t^{*} = √λ·t,  L^{*} = λ·L",
+                             "Froude's model law with equal densities (Geosciences 2022 Table 5; Kontoe et al. 2024)"));
+  d.blocks.push_back(formula("α_{DEM} = F_{peak} / (m′·v^{2}),  K_{DEM} = F_{stat} / (ρ_{dep}·g·cos θ·h_{dep}^{2}·b)",
+                             "back-computed from each seed's probe and deposit (ONR convention)"));
+  d.blocks.push_back(formula("p_{dyn} = α·ρ·v^{2} over h_{f},  p_{stat} = K·ρ·g·h_{st}",
+                             "analytical models at prototype scale (Geosciences 2022 eqs. 2, 3; α laws as listed)"));
+
+  d.blocks.push_back(heading("4 DEM at prototype scale"));
+  Table dt;
+  dt.header = {"quantity", "key", "unit", "seed mean", "min", "max"};
+  dt.column_weights = {3, 2.6, 0.7, 1.3, 1.3, 1.3};
+  const std::vector<std::tuple<const char*, const char*, const char*, double, double>> keys = {
+      {"peak force (moving mean)", "F_peak_prototype_N", "N", 3, wf},
+      {"peak force (load-cell sample)", "F_peak_raw_prototype_N", "N", 3, wf},
+      {"static (late) force", "F_stat_prototype_N", "N", 3, wf},
+      {"peak base moment ΣF_i·h_i", "M_base_prototype_Nm", "N·m", 4, wf},
+      {"static base moment", "M_base_stat_prototype_Nm", "N·m", 4, wf},
+      {"arrival time", "t_arrival_prototype_s", "s", 0.5, 1},
+      {"time of the peak", "t_peak_prototype_s", "s", 0.5, 1},
+      {"velocity before impact", "v_prototype_mps", "m/s", 0.5, 1},
+      {"flow depth before impact", "h_flow_prototype_m", "m", 1, 1},
+      {"deposit height", "h_deposit_prototype_m", "m", 1, 1},
+      {"retained mass", "m_retained_prototype_kg", "kg", 3, wf},
+      {"α (back-computed)", "alpha_dem", "-", 0, 1},
+      {"K (back-computed, ONR)", "K_dem", "-", 0, 1}};
+  for (const auto& [label, key, unit, a, w] : keys) {
+    const auto& b = band(key);
+    if (!b["mean"].is_number()) continue;
+    dt.rows.push_back({label, key, unit, num(b["mean"].get<double>()), num(b["min"].get<double>()), num(b["max"].get<double>())});
+    const double mean = b["mean"].get<double>();
+    out.csv_rows.push_back({"dem", key, unit, mean / (std::pow(lambda, a) * w), mean});
+  }
+  d.blocks.push_back(table_block(dt, fmt::format("Fr = {} in the model and the prototype (v/√(g·h_f) at the probe)", num(g(j, "Fr_model")))));
+
+  // Prototype force–time with the seed band.
+  const auto table = data::CsvTable::read((result_dir / "design-force.csv").string());
+  const auto t = table.numeric_column(table.column("t_s"));
+  Plot fp;
+  fp.title = "Barrier force at prototype scale (moving mean, seed band)";
+  fp.x_label = "prototype time after the gate opens t (s)";
+  fp.y_label = "total force F (N)";
+  fp.bands.push_back({"seed min–max", t, table.numeric_column(table.column("F_min_N")), table.numeric_column(table.column("F_max_N")), blue});
+  fp.series.push_back({"seed mean", t, table.numeric_column(table.column("F_mean_N")), 0x000000, PlotSeries::Style::line, 1.3});
+  const auto& an = j.at("analytical");
+  std::size_t k = 0;
+  for (auto it2 = an.begin(); it2 != an.end(); ++it2, ++k) {
+    const double F = it2.value()["F_peak_N"].get<double>();
+    fp.series.push_back({fmt::format("{}: F_peak", it2.key()), {t.front(), t.back()}, {F, F}, palette[(k + 1) % 8], PlotSeries::Style::dashed, 1.0});
+  }
+  d.blocks.push_back(plot_block(fp, 85));
+
+  d.blocks.push_back(heading("5 Analytical models beside the DEM"));
+  Table at;
+  at.header = {"model", "α", "F_peak (N)", "÷ DEM", "F_stat (N)", "÷ DEM", "M_base (N·m)", "÷ DEM"};
+  at.column_weights = {1.4, 0.9, 1.4, 0.9, 1.4, 0.9, 1.5, 0.9};
+  for (auto it2 = an.begin(); it2 != an.end(); ++it2) {
+    const auto& a = it2.value();
+    at.rows.push_back({it2.key(), num(a["alpha"].get<double>()), num(a["F_peak_N"].get<double>()), num(a["ratio_to_dem"].get<double>()),
+                       num(a["F_stat_N"].get<double>()), num(a["ratio_stat_to_dem"].get<double>()),
+                       num(std::max(a["M_base_peak_Nm"].get<double>(), a["M_base_stat_Nm"].get<double>())),
+                       num(a["ratio_moment_to_dem"].get<double>())});
+    out.csv_rows.push_back({"analytical", std::string("F_peak_N:") + it2.key(), "N",
+                            a["F_peak_N"].get<double>() / (std::pow(lambda, 3) * wf), a["F_peak_N"].get<double>()});
+  }
+  d.blocks.push_back(table_block(at, fmt::format("Impact flow v = {} m/s, h_f = {} m, deposit {} m ({}); ratios to the DEM seed means",
+                                                 num(j["impact"]["v_mps"].get<double>()), num(j["impact"]["h_flow_m"].get<double>()),
+                                                 num(j["impact"]["h_deposit_m"].get<double>()), j["impact"].value("source", std::string()))));
+
+  d.blocks.push_back(heading("6 Similitude check"));
+  d.blocks.push_back(paragraph(j["similitude"].value("statement", std::string()) + "."));
+  Table st;
+  st.header = {"group", "DEM model (coarse-grained)", "lab model (real grains ÷ λ)", "prototype"};
+  st.column_weights = {2.4, 1.8, 1.8, 1.6};
+  const auto& sm = j["similitude"];
+  const std::vector<std::pair<const char*, const char*>> groups = {{"Froude number Fr", "Fr"},
+                                                                   {"grains over the depth h_f/d", "h_flow_over_d"},
+                                                                   {"Savage number N_Sav", "savage"},
+                                                                   {"Cauchy number ρ_s·v²/E*", "cauchy"},
+                                                                   {"grain Reynolds number Re_p", "grain_reynolds"},
+                                                                   {"air drag / weight of a grain", "air_drag_to_weight"}};
+  for (const auto& [label, key] : groups) {
+    st.rows.push_back({label, num(g(sm["dem_model"], key)), num(g(sm["lab_model_real_grains"], key)), num(g(sm["prototype"], key))});
+  }
+  st.rows.push_back({"drag regime", sm["dem_model"].value("reynolds_regime", std::string()),
+                     sm["lab_model_real_grains"].value("reynolds_regime", std::string()), sm["prototype"].value("reynolds_regime", std::string())});
+  d.blocks.push_back(table_block(st, "N_Sav = ρ_s·d²·γ̇²/((ρ_s − ρ_a)·g·h·tan φ), γ̇ = v/h (Iverson 1997); Re_p = ρ_a·v·d/μ_a; "
+                                     "C_d(Re) of a sphere (Clift & Gauvin 1971). The DEM has no air."));
+
+  if (j.contains("route_check") && j["route_check"].is_object()) {
+    const auto& rc = j["route_check"];
+    Table rt;
+    rt.header = {"quantity", "model 1:λ upscaled", "prototype run directly (λ = 1)", "ratio", "within band + 10 %"};
+    rt.column_weights = {1.6, 2.2, 2.2, 0.8, 1.2};
+    rt.rows.push_back({"F_peak (N)", bt(j["F_peak_prototype_N"]), bt(rc["F_peak_direct_prototype_N"]),
+                       num(rc["ratio_peak_model_to_direct"].get<double>()), rc["agree_peak"].get<bool>() ? "yes" : "NO"});
+    rt.rows.push_back({"F_stat (N)", bt(j["F_stat_prototype_N"]), bt(rc["F_stat_direct_prototype_N"]),
+                       num(rc["ratio_stat_model_to_direct"].get<double>()), rc["agree_stat"].get<bool>() ? "yes" : "NO"});
+    d.blocks.push_back(table_block(rt, fmt::format("Route check, stiffness rule {}: {}", in.value("stiffness_rule", std::string()),
+                                                   in.value("stiffness_rule", std::string()) == "measured"
+                                                       ? "E* kept in the model, so the routes may drift apart: the stiffness scale effect"
+                                                       : "Cauchy-similar stiffness, so the routes should agree")));
+  }
+
+  // The primary model's pressure distribution and diagrams, as the hand-check report draws them.
+  if (j.contains("hand_check_primary") && j["hand_check_primary"].is_object()) {
+    d.blocks.push_back(heading(fmt::format("7 Primary analytical model ({}) in detail", j.value("primary_model", std::string()))));
+    ReportOutput hc = hand_check_report(j["hand_check_primary"], std::nullopt, report_command, extras);
+    for (auto& b : hc.doc.blocks) {
+      if (b.kind == Block::Kind::heading) b.text = "7." + b.text;
+      d.blocks.push_back(std::move(b));
+    }
+    for (auto& f : hc.csv_files) out.csv_files.push_back({"primary-" + f.first, std::move(f.second)});
+  }
+  if (!j["notes"].empty()) {
+    std::vector<std::string> nts;
+    for (const auto& x : j["notes"]) nts.push_back(x.get<std::string>());
+    d.blocks.push_back(heading("Notes"));
+    d.blocks.push_back(bullets(nts));
+  }
+  out.force_csv_source = result_dir / "design-force.csv";
+  out.csv_files.push_back({"force", ""});  // the prototype force–time of every seed and the band
   return out;
 }
 

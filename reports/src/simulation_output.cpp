@@ -43,13 +43,6 @@ std::string probe_csv(const design::ProbeRecord& p, double slope_deg, double g_m
   return out;
 }
 
-design::SummaryOptions summary_options(const data::Scenario& sc) {
-  design::SummaryOptions o;
-  o.late_window_s = sc.late_window_s;
-  o.arrival_threshold_N = sc.arrival_threshold_N;
-  return o;
-}
-
 ordered_json simulation_summary_json(const data::Scenario& sc, const data::RunResult& run, const design::RunSummary& s,
                                      const Provenance& prov) {
   ordered_json j;
@@ -124,7 +117,7 @@ ordered_json write_simulation_outputs(const std::filesystem::path& dir, const da
   const bool have_force = run.record.force.t_s.size() >= 2;
   design::RunSummary s;
   if (have_force) {
-    s = design::summarize(run.record, summary_options(sc));
+    s = design::summarize(run.record, data::summary_options(sc));
   } else {
     s.notes.push_back("fewer than 2 load-cell samples: no force summary");
     s.h_deposit_m = run.record.h_deposit_m;

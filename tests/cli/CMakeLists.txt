@@ -120,3 +120,26 @@ rampart_cli_test(report-simulation 0 "report written: sim-report.pdf \\([0-9] pa
 set_tests_properties(cli:report-simulation PROPERTIES DEPENDS cli:simulate-tiny)
 rampart_cli_test(simulate-dry-run 0 "flume-a: 8000 spheres, time step 4e-05 s.*flow: 62500 steps = 5e\\+08 particle-steps.*estimated wall time"
   ARGS simulate flume-a --dry-run)
+
+# Design runs (issue 6): the tiny synthetic case end to end — model at 1:10, two seeds,
+# upscaled, analytical models beside the DEM, design.json, the report.
+set(tiny_design ${PROJECT_SOURCE_DIR}/tests/data/design/tiny-design.toml)
+rampart_cli_test(design-example 0 "name = \"innsbruck-proto-40\".*\\[site\\].*\\[model\\].*lambda = 40" ARGS design --example)
+rampart_cli_test(design-default-dry-run 0 "innsbruck-proto-40 at 1:40: 2600 spheres of 0.007957 m.*3 seeds" ARGS design --dry-run --threads 2)
+rampart_cli_test(design-lambda-auto 0 "at 1:25: .*λ = 25: the largest usual scale.*Newton" ARGS design --dry-run --lambda auto)
+rampart_cli_test(design-tiny 0 "tiny-design: 1:10 model, 500 particles, 2 seeds.*froude.*onr.*design load .* N \\(.*\\), design base moment.*rule mean_k_sigma, partial factor 1.2.*wrote design-tiny/design.json.*report written: design-tiny.pdf \\([0-9]+ pages\\).*design-tiny-force.csv"
+  PRESENT design-tiny.pdf ARGS design ${tiny_design} --out design-tiny --report design-tiny.pdf --threads 2 --quiet)
+add_test(NAME cli:design-json-keys
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;design-tiny/design.json" -DRC=0
+          "-DREGEX=\"kind\": \"design\".*\"lambda\": 10.0.*\"Fr_model\": [0-9.]+.*\"Fr_prototype\": [0-9.]+.*\"F_peak_prototype_N\": \\{ *\"mean\": [0-9.e+]+, *\"min\": [0-9.e+]+, *\"max\": .*\"F_stat_prototype_N\": \\{.*\"M_base_prototype_Nm\": \\{.*\"alpha_dem\": \\{.*\"K_dem\": \\{.*\"analytical\": \\{ *\"froude\": \\{.*\"F_peak_N\": [0-9.e+]+.*\"ratio_to_dem\": [0-9.e+-]+.*\"onr\": .*\"design_load_N\": [0-9.e+]+.*\"design_moment_Nm\": [0-9.e+]+.*\"similitude\".*\"warnings\": \\["
+          "-DWORK=${work}" -P ${run})
+set_tests_properties(cli:design-json-keys PROPERTIES DEPENDS cli:design-tiny)
+rampart_cli_test(report-design 0 "report written: design-again.pdf \\([0-9]+ pages\\)" PRESENT design-again.pdf
+  ARGS report design-tiny/design.json --out design-again.pdf)
+set_tests_properties(cli:report-design PROPERTIES DEPENDS cli:design-tiny)
+rampart_cli_test(design-bad-lambda 2 "--lambda 0.5: allowed: λ >= 1" ARGS design ${tiny_design} --lambda 0.5)
+rampart_cli_test(design-bad-lambda-word 2 "--lambda big: allowed: a number >= 1 or auto" ARGS design --lambda big)
+rampart_cli_test(design-bad-budget 2 "--budget = 40 is too small for the geometry.*allowed: a budget of at least" ARGS design ${tiny_design} --budget 40 --dry-run)
+rampart_cli_test(design-unknown-case 2 "CASE nope: neither an embedded design case" ARGS design nope)
+rampart_cli_test(design-bad-report 2 "--report r.txt: allowed: a path ending in .pdf" ABSENT r.txt ARGS design ${tiny_design} --report r.txt)
+rampart_cli_test(design-bad-stiffness-rule 2 "--stiffness-rule soft: allowed: cauchy, measured" ARGS design ${tiny_design} --stiffness-rule soft)

@@ -1,9 +1,10 @@
 // Air drag on each sphere in still air: F = −½·ρ_a·C_d(Re)·π·r²·|v|·v, Re = ρ_a·|v|·2r/μ_a,
-// C_d = 24/Re·(1 + 0.15·Re^0.687) + 0.42/(1 + 42500·Re^−1.16) (Clift & Gauvin 1971, as in Clift,
-// Grace & Weber 1978). The grain-Reynolds scale effect of lab slides (Kesseler et al. 2020) is
+// C_d(Re) of a smooth sphere (drag.h). The grain-Reynolds scale effect of lab slides (Kesseler et al. 2020) is
 // this force; `scale` multiplies it (a fitted correction, 1 for a smooth sphere).
 #include <cmath>
 #include <numbers>
+
+#include <rampart/engine/drag.h>
 
 #include "../contact/laws.h"
 
@@ -20,7 +21,7 @@ class AirDrag final : public BodyForceLaw {
       const double v = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
       if (v == 0.0) continue;
       const double re = rho_ * v * 2.0 * p.r[i] / mu_;
-      const double cd = 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687)) + 0.42 / (1.0 + 42500.0 * std::pow(re, -1.16));
+      const double cd = sphere_drag_coefficient(re);
       const double c = -0.5 * scale_ * rho_ * cd * std::numbers::pi * p.r[i] * p.r[i] * v;
       p.fx[i] += c * p.vx[i];
       p.fy[i] += c * p.vy[i];

@@ -40,6 +40,9 @@ struct RunResult {
   std::uint64_t seed = 0;
 };
 
+// How a run of this scenario is summarised (its late window and arrival threshold).
+design::SummaryOptions summary_options(const Scenario& scenario);
+
 RunResult run_scenario(const Scenario& scenario, std::uint64_t seed, int threads, const RunControl& control = {});
 
 // The deposit quantities of SCENARIO.md §6 from the particles now in the simulation: height

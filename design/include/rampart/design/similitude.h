@@ -37,4 +37,23 @@ struct Similitude {
 // Checks λ > 0 (λ < 1 is allowed: downscaling) and λ_ρ > 0; `where` names the options.
 Similitude make_similitude(double lambda, double density_ratio);
 
+// The dimensionless groups of a dry granular flow that decide whether a model is similar to
+// its prototype (Iverson 1997, Rev. Geophys. 35(3) 245–296; Iverson 2015, Earth Surf. Process.
+// Landforms 40, 1560–1577). Froude scaling with grains scaled geometrically keeps Fr, h/d and
+// N_Sav; it does not keep the Cauchy number unless E is scaled, nor the grain Reynolds number.
+struct FlowNumbers {
+  double Fr = 0.0;               // v/√(g·h), plain (froude.h)
+  double h_over_d = 0.0;         // grains across the flow depth
+  double savage = 0.0;           // N_Sav = ρ_s·d²·γ̇²/((ρ_s − ρ_a)·g·h·tan φ), γ̇ = v/h (Iverson 1997)
+  double cauchy = 0.0;           // Ca = ρ_s·v²/E*: inertial stress over contact stiffness
+  double grain_reynolds = 0.0;   // Re_p = ρ_a·v·d/μ_a: air flow around a grain (Kesseler et al. 2020)
+  double drag_to_weight = 0.0;   // air drag of a grain at v over its weight: ¾·(ρ_a/ρ_s)·C_d(Re_p)·v²/(g·d)
+  std::string reynolds_regime;   // "Stokes" (Re < 1), "transitional" (< 1e3), "Newton" (< 2e5), "drag crisis"
+};
+
+FlowNumbers flow_numbers(double v_mps, double h_flow_m, double d_m, double rho_solid_kg_per_m3, double modulus_Pa,
+                         double friction_angle_deg, double g_mps2 = 9.81, double rho_air_kg_per_m3 = 1.2,
+                         double mu_air_Pa_s = 1.81e-5);
+std::string reynolds_regime(double grain_reynolds);
+
 }  // namespace rampart::design

@@ -19,8 +19,6 @@ std::string force_csv(const design::ForceRecord& force);
 // `t_s,v_mean_mps,h_flow_m,Fr,n_particles,mass_kg` (Fr = v/√(g·h·cos θ); 0 where the probe is empty)
 std::string probe_csv(const design::ProbeRecord& probe, double slope_deg, double g_mps2);
 
-design::SummaryOptions summary_options(const data::Scenario& scenario);
-
 nlohmann::ordered_json simulation_summary_json(const data::Scenario& scenario, const data::RunResult& run,
                                                const design::RunSummary& summary, const Provenance& provenance);
 

@@ -1,0 +1,38 @@
+#pragma once
+// Independent runs (seeds of a design run, the diagnosis's ensembles) go through one job
+// runner. The local runner uses the machine's cores: as many jobs at once as there are cores
+// (or jobs), each with its share of threads. A cluster runner can implement the same
+// interface later. A job's result depends only on its own inputs and its thread count, which
+// is fixed before any job starts, so the order in which jobs finish never changes a result.
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rampart::data {
+
+struct Job {
+  std::string name;
+  std::function<void(int threads)> run;  // threads: the OpenMP threads this job may use
+};
+
+class JobRunner {
+ public:
+  virtual ~JobRunner() = default;
+  // Runs every job; the first exception a job throws is rethrown after all have stopped.
+  virtual void run_all(const std::vector<Job>& jobs) = 0;
+  // The thread count each of `jobs` jobs gets (the same for every job of one call).
+  virtual int threads_per_job(std::size_t jobs) const = 0;
+};
+
+class LocalJobRunner final : public JobRunner {
+ public:
+  explicit LocalJobRunner(int cores);
+  void run_all(const std::vector<Job>& jobs) override;
+  int threads_per_job(std::size_t jobs) const override;
+  int cores() const { return cores_; }
+
+ private:
+  int cores_;
+};
+
+}  // namespace rampart::data
