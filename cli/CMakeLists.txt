@@ -11,6 +11,7 @@ add_executable(rampart
   cmd_validate.cpp
   cmd_report.cpp
   cmd_design.cpp
+  cmd_diagnose.cpp
   cli_support.cpp
 )
 target_link_libraries(rampart PRIVATE rampart::reports rampart::data rampart::design CLI11::CLI11 fmt::fmt)

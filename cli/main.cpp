@@ -8,6 +8,7 @@
 #include "cli_support.h"
 #include "cmd_calibrate.h"
 #include "cmd_design.h"
+#include "cmd_diagnose.h"
 #include "cmd_hand_check.h"
 #include "cmd_report.h"
 #include "cmd_segmented_wall.h"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   auto validate = cli::setup_validate(app);
   auto report = cli::setup_report(app);
   auto design = cli::setup_design(app);
+  auto diagnose = cli::setup_diagnose(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("validate")) return cli::run_validate(*validate);
     if (app.got_subcommand("report")) return cli::run_report(*report);
     if (app.got_subcommand("design")) return cli::run_design(*design);
+    if (app.got_subcommand("diagnose")) return cli::run_diagnose(*diagnose);
   } catch (const InputError& e) {
     std::fprintf(stderr, "rampart: error: %s\n", e.what());
     return cli::input_error;

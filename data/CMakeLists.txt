@@ -3,6 +3,7 @@
 find_package(tomlplusplus REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 file(GLOB_RECURSE rampart_embedded_inputs CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.toml
@@ -37,11 +38,13 @@ add_library(rampart_data
   src/design_case.cpp
   src/design_run.cpp
   src/job_runner.cpp
+  src/recording.cpp
+  src/diagnosis_run.cpp
   src/vtk_snapshot.cpp
   src/validation_plan.cpp
   ${rampart_embedded_cpp}
 )
 add_library(rampart::data ALIAS rampart_data)
 target_include_directories(rampart_data PUBLIC include)
-target_link_libraries(rampart_data PUBLIC rampart::design rampart::engine PRIVATE Threads::Threads fmt::fmt tomlplusplus::tomlplusplus CGAL::CGAL)
+target_link_libraries(rampart_data PUBLIC rampart::design rampart::engine PRIVATE Threads::Threads nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus CGAL::CGAL)
 rampart_configure_target(rampart_data)

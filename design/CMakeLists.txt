@@ -13,6 +13,7 @@ add_library(rampart_design
   src/calibration.cpp
   src/signal.cpp
   src/run_record.cpp
+  src/diagnosis.cpp
 )
 add_library(rampart::design ALIAS rampart_design)
 target_include_directories(rampart_design PUBLIC include)

@@ -9,6 +9,7 @@ add_library(rampart_reports
   src/calibration_output.cpp
   src/simulation_output.cpp
   src/design_output.cpp
+  src/diagnosis_output.cpp
   src/validation.cpp
   src/document_qt.cpp
   src/design_report.cpp

@@ -143,3 +143,26 @@ rampart_cli_test(design-bad-budget 2 "--budget = 40 is too small for the geometr
 rampart_cli_test(design-unknown-case 2 "CASE nope: neither an embedded design case" ARGS design nope)
 rampart_cli_test(design-bad-report 2 "--report r.txt: allowed: a path ending in .pdf" ABSENT r.txt ARGS design ${tiny_design} --report r.txt)
 rampart_cli_test(design-bad-stiffness-rule 2 "--stiffness-rule soft: allowed: cauchy, measured" ARGS design ${tiny_design} --stiffness-rule soft)
+
+# Diagnosis (issue 7) on Rampart's own recordings of the tiny flume: one made with a rolling
+# resistance of 0.3 that tiny.toml leaves out, one of tiny.toml itself with another seed. The
+# diagnosis must rank rolling_resistance first and remove most of the misfit, and find nothing
+# in the control. (The LIGGGHTS recordings of flume-A take ~25 min each: docs/diagnosis.md.)
+set(tiny_rolling ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-rolling.toml)
+rampart_cli_test(diagnose-make-recording 0 "tiny-rolling: done \\(seed 77" ARGS simulate ${tiny_rolling} --seed 77 --out diag-rec-rolling --threads 1 --quiet)
+rampart_cli_test(diagnose-make-control 0 "tiny: done \\(seed 78" ARGS simulate ${tiny} --seed 78 --out diag-rec-control --threads 1 --quiet)
+set_tests_properties(cli:diagnose-make-recording cli:diagnose-make-control PROPERTIES FIXTURES_SETUP diag_recordings)
+rampart_cli_test(diagnose-concealed-rolling 0 "rank +mechanism.*1 +rolling_resistance +rolling_friction = .*verdict: explained.*wrote diag-rolling/diagnosis.json"
+  PRESENT diag-rolling/diagnosis.json ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-rolling --threads 2 --quiet)
+rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet)
+set_tests_properties(cli:diagnose-concealed-rolling cli:diagnose-control PROPERTIES FIXTURES_REQUIRED diag_recordings)
+rampart_cli_test(diagnose-bad-mechanism 2 "--mechanisms rolling: unknown mechanism; allowed: rolling_resistance" 
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --mechanisms rolling)
+rampart_cli_test(diagnose-nonmonotonic 2 "recording-backwards.csv:4:1: t_s 0.002 after 0.003: time must increase strictly"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-backwards.csv)
+rampart_cli_test(diagnose-gap 2 "recording-gap.csv:6:1: a gap of 0.003 s before t_s 0.007" ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-gap.csv)
+rampart_cli_test(diagnose-no-unit 2 "recording-no-unit.csv:1:5: column 'F_total' carries no unit suffix"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-no-unit.csv)
+rampart_cli_test(diagnose-cell-count 2 "recording-3-cells.csv: 3 load-cell columns, but the scenario's barrier has 2 load cells"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-3-cells.csv)

@@ -1,0 +1,111 @@
+#include "cmd_diagnose.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <rampart/data/diagnosis_run.h>
+#include <rampart/data/job_runner.h>
+#include <rampart/data/recording.h>
+#include <rampart/data/scenario.h>
+#include <rampart/engine/error.h>
+#include <rampart/reports/diagnosis_output.h>
+#include <rampart/reports/text_table.h>
+
+#include "cli_support.h"
+
+namespace rampart::cli {
+
+std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
+  auto o = std::make_shared<DiagnoseOptions>();
+  auto* sub = app.add_subcommand("diagnose", "Locate where a simulation departs from a recording, name the physics left out, fit it, "
+                                             "and show the fit improve");
+  sub->add_option("SCENARIO", o->scenario, "Embedded scenario name or a scenario TOML file")->required();
+  sub->add_option("RECORDING", o->recording, "Recorded force CSV: t_s and F_total_N and/or F_cell<k>_N, any sampling rate")->required();
+  add_optional(*sub, "--probe", o->probe, "Recorded probe CSV: t_s,v_mean_mps,h_flow_m[,n_particles]");
+  add_optional(*sub, "--observed", o->observed, "Observed deposit JSON: {\"deposit_height_m\": …, \"retained_mass_kg\": …}");
+  add_optional(*sub, "--out", o->out, "Output folder (default ./<recording stem>-diagnosis)");
+  add_optional(*sub, "--budget-runs", o->budget_runs, "Most scenario runs to spend (default: as planned, about 25 for 9 candidates)");
+  add_optional(*sub, "--seeds", o->seeds, "Seeds of the noise-band ensemble and of the verification (default 5)");
+  add_optional(*sub, "--mechanisms", o->mechanisms, "Comma-separated candidates (default all): rolling_resistance, sidewall_friction, …");
+  sub->add_option("--threads", o->threads, "Cores for the runs (0: all); results do not depend on it")->check(CLI::Range(0, 1024));
+  sub->add_flag("--quick", o->quick, "A first answer: 3 seeds, candidates ranked, no fit runs");
+  sub->add_flag("--quiet", o->quiet, "No progress line");
+  sub->footer("\nWrites into the output folder: diagnosis.json (verdict, mismatch, candidates, selected, rmse_before_N, rmse_after_N,\n"
+              "rmse_floor_N, improvement, summary), diagnosis-force.csv, diagnosis-features.csv, diagnosis-candidates.csv.\n"
+              "Verdicts: no-significant-mismatch | explained | unexplained. Method: docs/diagnosis.md.\n");
+  return o;
+}
+
+int run_diagnose(const DiagnoseOptions& o) {
+  const data::Scenario sc = data::load_scenario(o.scenario);
+  data::RecordingFiles files{o.recording, {}, {}};
+  if (o.probe) files.probe_csv = *o.probe;
+  if (o.observed) files.observed_json = *o.observed;
+  const double probe_len = sc.probes.empty() ? 0.0 : sc.probes[0].x_max_m - sc.probes[0].x_min_m;
+  const data::Recording rec = data::read_recording(files, sc.barrier.load_cells, probe_len);
+
+  data::DiagnosisOptions opts;
+  opts.quick = o.quick;
+  if (o.seeds) {
+    if (*o.seeds < 2 || *o.seeds > 50 || std::floor(*o.seeds) != *o.seeds) {
+      throw InputError(fmt::format("--seeds {}: allowed: a whole number 2..50 (5 or more for a band worth the name)", *o.seeds));
+    }
+    opts.ensemble_seeds = opts.verify_seeds = static_cast<int>(*o.seeds);
+  }
+  if (o.budget_runs) {
+    if (*o.budget_runs < 1 || std::floor(*o.budget_runs) != *o.budget_runs) {
+      throw InputError(fmt::format("--budget-runs {}: allowed: a whole number >= 1", *o.budget_runs));
+    }
+    opts.budget_runs = static_cast<int>(*o.budget_runs);
+  }
+  if (o.mechanisms) {
+    std::stringstream ss(*o.mechanisms);
+    for (std::string m; std::getline(ss, m, ',');) opts.mechanisms.push_back(m);
+  }
+  const int cores = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  data::LocalJobRunner runner(cores);
+  const bool tty = !o.quiet && isatty(fileno(stderr));
+  StopOnInterrupt interrupt;
+  opts.stop = interrupt.flag();
+  if (tty) {
+    opts.progress = [](const std::string& line) {
+      std::fprintf(stderr, "\r%s   ", line.c_str());
+      std::fflush(stderr);
+    };
+  }
+  const auto r = data::run_diagnosis(sc, rec, runner, opts);
+  if (tty) std::fprintf(stderr, "\n");
+  const std::filesystem::path dir =
+      o.out ? std::filesystem::path(*o.out) : std::filesystem::path(std::filesystem::path(o.recording).stem().string() + "-diagnosis");
+  reports::Provenance prov{command_line(), sc.name, sc.origin, reports::fnv1a64_hex(sc.text)};
+  reports::write_diagnosis_outputs(dir, r, prov, files);
+
+  reports::TextTable t({"feature", "recording", "simulated", "z"});
+  for (const auto& d : r.before) {
+    t.row({d.name + (d.significant ? " *" : ""), reports::num(d.observed), reports::num(d.predicted),
+           std::isfinite(d.z) ? fmt::format("{:+.1f}", d.z) : "-"});
+  }
+  std::printf("%s vs %s: %d runs, %.0f s; sensor noise %.3g N, time shift %+.3f s\n%s", sc.name.c_str(), o.recording.c_str(), r.runs,
+              r.wall_s, r.noise_sd_N, r.time_shift_s, t.str().c_str());
+  if (!r.candidates.empty()) {
+    reports::TextTable c({"rank", "mechanism", "estimate", "delta_chi2"});
+    for (const auto& x : r.candidates) {
+      c.row({std::to_string(x.rank), x.mechanism, fmt::format("{} = {}", x.parameter, reports::num(x.parameter_estimate)),
+             reports::num(x.delta_chi2)});
+    }
+    std::printf("%s", c.str().c_str());
+  }
+  std::printf("RMSE of F_total: before %.3g N, floor %.3g N%s\nverdict: %s\n%s\n", r.rmse_before_N, r.rmse_floor_N,
+              r.rmse_after_N ? fmt::format(", after {:.3g} N", *r.rmse_after_N).c_str() : "", r.verdict.c_str(), r.summary.c_str());
+  for (const auto& w : r.warnings) std::printf("warning: %s\n", w.c_str());
+  std::printf("wrote %s\n", (dir / "diagnosis.json").string().c_str());
+  return ok;
+}
+
+}  // namespace rampart::cli

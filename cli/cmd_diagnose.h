@@ -1,0 +1,22 @@
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace rampart::cli {
+
+struct DiagnoseOptions {
+  std::string scenario, recording;
+  std::optional<std::string> probe, observed, out, mechanisms;
+  std::optional<double> budget_runs, seeds;
+  int threads = 0;
+  bool quick = false;
+  bool quiet = false;
+};
+
+std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app);
+int run_diagnose(const DiagnoseOptions& options);
+
+}  // namespace rampart::cli

@@ -1,0 +1,103 @@
+#pragma once
+// The mismatch diagnosis (issue 7): a scenario and a recording → the noise band from an
+// ensemble of seeds → where the recording leaves it (features, windows, cells) → which
+// mechanism the scenario left out explains it, from signatures learnt on this very scenario →
+// its parameter fitted with a bounded surrogate search → re-run and before/after. Every run is
+// a job on the JobRunner; the numbers are design/diagnosis.h.
+#include <atomic>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <rampart/data/job_runner.h>
+#include <rampart/data/recording.h>
+#include <rampart/data/scenario.h>
+#include <rampart/design/diagnosis.h>
+
+namespace rampart::data {
+
+// A mechanism of the fixed vocabulary, as one parameter of the scenario: `apply` sets it on a
+// copy of the scenario before the run, so it acts from insertion on, through settling.
+struct Mechanism {
+  std::string name;          // rolling_resistance, sidewall_friction, …
+  std::string parameter, unit, what;
+  double nominal = 0.0;      // the scenario's own value (0: off)
+  double probe = 0.0;        // the value of the signature run
+  double lo = 0.0, hi = 0.0; // bounds of the fit
+  double cost_factor = 1.0;  // run cost relative to the scenario (clumps: several spheres a body)
+  std::function<void(Scenario&, double)> apply;
+  double probe_other = std::numeric_limits<double>::quiet_NaN();  // a second probe on the other side (two-sided parameters)
+};
+
+const std::vector<std::string>& mechanism_names();
+// The library for this scenario (nominal and probe values from its own laws); mechanisms that
+// cannot apply (polydispersity of a graded material) are left out with a note.
+std::vector<Mechanism> mechanism_library(const Scenario& scenario, std::vector<std::string>* notes = nullptr);
+
+struct DiagnosisOptions {
+  int ensemble_seeds = 5;     // the noise band (issue: at least 5)
+  int signature_seeds = 1;    // per candidate, paired with the first ensemble seeds
+  int fit_evaluations = 2;    // surrogate steps of the fit, each with signature_seeds + 1 seeds
+  int verify_seeds = 5;       // the fitted model's ensemble
+  std::uint64_t first_seed = 1;
+  double z_threshold = 3.0;   // a feature deviates when |z| ≥ this
+  double window_s = 0.1;      // residual windows
+  double window_threshold = 2.0;  // a window deviates when its RMS residual exceeds this × the band's
+  bool quick = false;         // ensemble of 3, ranking only, no fit runs
+  int budget_runs = 0;        // 0: as the options above; else the most runs (scenario-run equivalents)
+  std::vector<std::string> mechanisms;  // empty: the whole library
+  std::function<void(const std::string&)> progress;
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct CandidateResult {
+  std::string mechanism, parameter, unit;
+  double nominal = 0.0, probe = 0.0, lo = 0.0, hi = 0.0;
+  std::vector<double> signature_z;   // feature change at the probe value, in σ of the comparison
+  design::SignatureFit fit;
+  double parameter_estimate = 0.0;   // nominal + amplitude·(probe − nominal)
+  double delta_chi2 = 0.0;           // chi²(none) − chi²(fit): 9 is a 3σ amplitude
+  int rank = 0;
+};
+
+struct FitPoint {
+  double value = 0.0;
+  double chi2 = 0.0;                 // over the features against the recording
+  double rmse_N = 0.0;               // of F_total against the recording
+  int seeds = 0;
+};
+
+struct DiagnosisResult {
+  std::vector<std::string> feature_names, feature_units;
+  double interval_s = 0.0;           // the common sampling of recording and runs
+  double noise_sd_N = 0.0;           // the recording's sensor noise (before arrival)
+  double time_shift_s = 0.0;         // recording(t) best matches the ensemble mean at t − shift
+  double rmse_before_N = 0.0, rmse_before_aligned_N = 0.0, rmse_floor_N = 0.0, rmse_seed_N = 0.0;
+  std::optional<double> rmse_after_N;
+  std::vector<design::FeatureDeviation> before, after;
+  std::vector<design::ResidualWindow> windows;
+  std::vector<CandidateResult> candidates;  // ranked
+  struct Selected {
+    std::string mechanism, parameter, unit;
+    double value = 0.0, lo = 0.0, hi = 0.0;  // fitted value and its interval (Δchi² = 1 of the surrogate)
+    std::vector<FitPoint> evaluations;
+  };
+  std::optional<Selected> selected;
+  std::string verdict;               // no-significant-mismatch | explained | unexplained
+  std::optional<double> improvement; // share of the misfit above the floor removed
+  bool improvement_significant = false;
+  std::vector<std::string> unexplained_features;
+  std::string summary;               // one plain-language paragraph
+  // Series on the common grid for the CSVs and the report.
+  std::vector<double> t_s, recording_N, before_mean_N, after_mean_N;
+  int runs = 0;                      // scenario runs made (cost-weighted)
+  double wall_s = 0.0;
+  std::vector<std::string> notes, warnings;
+};
+
+DiagnosisResult run_diagnosis(const Scenario& scenario, const Recording& recording, JobRunner& runner,
+                              const DiagnosisOptions& options = {});
+
+}  // namespace rampart::data

@@ -1,0 +1,711 @@
+#include <rampart/data/diagnosis_run.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <rampart/data/scenario_run.h>
+#include <rampart/engine/clump.h>
+#include <rampart/engine/error.h>
+
+namespace rampart::data {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// Every wall group and the particles: a mechanism that is a property of the grains acts at
+// walls too, as LIGGGHTS applies rolling resistance and restitution to every contact.
+std::vector<engine::ContactModelSpec*> all_groups(Scenario& s) {
+  return {&s.particle_laws, &s.base_laws, &s.side_laws, &s.back_laws, &s.gate_laws, &s.barrier_laws};
+}
+
+double friction_of(const engine::ContactModelSpec& m) {
+  if (m.tangential.name == "none") return 0.0;
+  const auto it = m.tangential.params.find("friction");
+  return it == m.tangential.params.end() ? 0.0 : it->second;
+}
+
+// A tangential law with friction μ of the kind the particles use (Mindlin with Hertz, linear
+// with linear springs), so a wall that had none gets one that matches.
+engine::LawChoice tangential_like(const Scenario& s, double mu) {
+  engine::LawChoice c = s.particle_laws.tangential.name == "none"
+                            ? engine::LawChoice{s.particle_laws.normal.name == "linear" ? "linear" : "mindlin", {}}
+                            : s.particle_laws.tangential;
+  c.params["friction"] = mu;
+  return c;
+}
+
+double restitution_of(const Scenario& s) {
+  const auto& d = s.particle_laws.damping;
+  const auto it = d.params.find("restitution");
+  return it == d.params.end() ? 0.5 : it->second;
+}
+
+// Overlap of a resting contact under one grain's weight, for a cohesion probe of comparable size.
+double weight_overlap_m(const Scenario& s) {
+  const double d = 0.5 * (s.size.d_min_m + s.size.d_max_m);
+  const double r = 0.5 * d;
+  const double weight = s.material.density_kg_per_m3 * std::numbers::pi / 6.0 * d * d * d * s.g_mps2;
+  if (s.particle_laws.normal.name == "linear") {
+    const auto it = s.particle_laws.normal.params.find("stiffness");
+    return it == s.particle_laws.normal.params.end() ? 1e-3 * d : weight / it->second;
+  }
+  const double E_star = s.material.youngs_modulus_Pa / (2.0 * (1.0 - s.material.poisson_ratio * s.material.poisson_ratio));
+  const double R_star = 0.5 * r;
+  return std::pow(3.0 * weight / (4.0 * E_star * std::sqrt(R_star)), 2.0 / 3.0);
+}
+
+}  // namespace
+
+const std::vector<std::string>& mechanism_names() {
+  static const std::vector<std::string> names = {"rolling_resistance", "sidewall_friction", "basal_friction",
+                                                 "particle_friction",  "cohesion",          "restitution",
+                                                 "polydispersity",     "particle_shape",    "air_drag"};
+  return names;
+}
+
+std::vector<Mechanism> mechanism_library(const Scenario& sc, std::vector<std::string>* notes) {
+  std::vector<Mechanism> lib;
+  const auto note = [&](std::string n) {
+    if (notes) notes->push_back(std::move(n));
+  };
+  {
+    double nominal = 0.0;
+    if (sc.particle_laws.rolling) nominal = sc.particle_laws.rolling->params.count("rolling_friction") ? sc.particle_laws.rolling->params.at("rolling_friction") : 0.0;
+    lib.push_back({"rolling_resistance", "rolling_friction", "-", "constant directional torque μ_r·R*·|F_n| at every contact (LIGGGHTS cdt)",
+                   nominal, nominal + 0.25, 0.0, 0.6, 1.0, [](Scenario& s, double x) {
+                     for (auto* g : all_groups(s)) g->rolling = engine::LawChoice{"cdt", {{"rolling_friction", x}}};
+                   }});
+  }
+  lib.push_back({"sidewall_friction", "friction", "-", "Coulomb friction of the side walls", friction_of(sc.side_laws),
+                 std::min(friction_of(sc.side_laws) + 0.5, 1.5), 0.0, 1.5, 1.0,
+                 [](Scenario& s, double x) { s.side_laws.tangential = tangential_like(s, x); }});
+  if (sc.periodic_sides) {
+    lib.pop_back();
+    note("sidewall_friction left out: the scenario has periodic sides, no side walls");
+  }
+  {
+    const double b = friction_of(sc.base_laws);
+    lib.push_back({"basal_friction", "friction", "-", "Coulomb friction of the base", b, b > 0.1 ? 1.5 * b : b + 0.3, 0.0, 1.5, 1.0,
+                   [](Scenario& s, double x) { s.base_laws.tangential = tangential_like(s, x); }});
+    if (b > 0.1) lib.back().probe_other = 0.5 * b;
+  }
+  {
+    const double p = friction_of(sc.particle_laws);
+    lib.push_back({"particle_friction", "friction", "-", "Coulomb friction between particles", p, p > 0.1 ? 1.5 * p : p + 0.3, 0.0, 1.5,
+                   1.0, [](Scenario& s, double x) { s.particle_laws.tangential = tangential_like(s, x); }});
+    if (p > 0.1) lib.back().probe_other = 0.5 * p;
+  }
+  {
+    // Probe: a cohesive force of about half a grain's weight at the overlap under its weight
+    // (sjkr: F = k_c·π·δ·R*... with contact area ≈ π·R*·δ).
+    const double d = 0.5 * (sc.size.d_min_m + sc.size.d_max_m);
+    const double weight = sc.material.density_kg_per_m3 * std::numbers::pi / 6.0 * d * d * d * sc.g_mps2;
+    const double area = std::numbers::pi * 0.25 * d * weight_overlap_m(sc);
+    const double probe = 0.5 * weight / area;
+    double nominal = 0.0;
+    if (sc.particle_laws.cohesion) nominal = sc.particle_laws.cohesion->params.count("cohesion_energy_density") ? sc.particle_laws.cohesion->params.at("cohesion_energy_density") : 0.0;
+    lib.push_back({"cohesion", "cohesion_energy_density", "J/m^3", "simplified JKR cohesion between particles (LIGGGHTS sjkr)", nominal,
+                   nominal + probe, 0.0, nominal + 10.0 * probe, 1.0, [](Scenario& s, double x) {
+                     s.particle_laws.cohesion = engine::LawChoice{"sjkr", {{"cohesion_energy_density", x}}};
+                   }});
+  }
+  if (sc.particle_laws.damping.name == "restitution") {
+    const double e = restitution_of(sc);
+    lib.push_back({"restitution", "restitution", "-", "coefficient of restitution of every contact", e, std::max(0.05, e - 0.25), 0.05,
+                   0.95, 1.0, [](Scenario& s, double x) {
+                     for (auto* g : all_groups(s)) {
+                       if (g->damping.name == "restitution") g->damping.params["restitution"] = x;
+                     }
+                   }});
+    if (e + 0.25 <= 0.95) lib.back().probe_other = e + 0.25;
+  } else {
+    note(fmt::format("restitution left out: the damping law is '{}', not 'restitution'", sc.particle_laws.damping.name));
+  }
+  if (sc.size.kind != engine::SizeDistribution::Kind::grading && sc.shape == "sphere" && sc.packing_file.empty()) {
+    const double dm = 0.5 * (sc.size.d_min_m + sc.size.d_max_m);
+    const double w0 = (sc.size.d_max_m - sc.size.d_min_m) / (sc.size.d_max_m + sc.size.d_min_m);
+    lib.push_back({"polydispersity", "half_width", "-", "uniform diameters d̄·(1 ± w), the mass kept", w0, std::min(w0 + 0.4, 0.8), 0.0, 0.8,
+                   1.3, [dm, mass_per_body = sc.count ? std::optional<double>(sc.material.density_kg_per_m3 * std::numbers::pi / 6.0 * dm * dm * dm) : std::nullopt](Scenario& s, double w) {
+                     // E[d³] of d̄(1 + w·u), u uniform in [−1, 1], is d̄³(1 + w²): the mean is
+                     // scaled so the released mass is the same.
+                     const double mean = dm / std::cbrt(1.0 + w * w);
+                     if (mass_per_body && s.count) {
+                       s.mass_kg = *mass_per_body * static_cast<double>(*s.count);
+                       s.count.reset();
+                     }
+                     s.size.kind = w > 0.0 ? engine::SizeDistribution::Kind::uniform : engine::SizeDistribution::Kind::monodisperse;
+                     s.size.d_min_m = w > 0.0 ? mean * (1.0 - w) : dm;
+                     s.size.d_max_m = w > 0.0 ? mean * (1.0 + w) : dm;
+                     s.time_step_s = 0.0;  // the smallest grains set the time step
+                   }});
+  } else {
+    note("polydispersity left out: it applies to spheres of one size or a uniform range inserted by Rampart");
+  }
+  if (sc.shape == "sphere" && sc.size.kind == engine::SizeDistribution::Kind::monodisperse && sc.packing_file.empty()) {
+    // Wu et al. 2016 four-sphere clump of the same volume as the sphere (d = R overlap).
+    const double d = sc.size.d_min_m;
+    const double unit_volume = engine::union_mass_properties(engine::wu2016_clump(1.0, 1.0), 200).volume_m3;
+    const double r_clump = std::cbrt(std::numbers::pi / 6.0 * d * d * d / unit_volume);
+    const std::optional<double> mass = sc.count ? std::optional<double>(sc.material.density_kg_per_m3 * std::numbers::pi / 6.0 * d * d * d *
+                                                                        static_cast<double>(*sc.count))
+                                                : sc.mass_kg;
+    lib.push_back({"particle_shape", "clump_fraction", "-",
+                   "Wu et al. 2016 four-sphere clumps (d = R) of the spheres' volume instead of spheres; 1 = clumps", 0.0, 1.0, 0.0, 1.0, 5.5,
+                   [r_clump, mass](Scenario& s, double x) {
+                     if (x < 0.5) return;  // a discrete choice: spheres or clumps
+                     s.shape = "wu2016-d1.0R";
+                     s.size.kind = engine::SizeDistribution::Kind::monodisperse;
+                     s.size.d_min_m = s.size.d_max_m = 2.0 * r_clump;
+                     s.count.reset();
+                     s.mass_kg = mass;
+                     s.time_step_s = 0.0;
+                   }});
+  } else {
+    note("particle_shape left out: it replaces monodisperse spheres inserted by Rampart");
+  }
+  {
+    double nominal = 0.0;
+    for (const auto& b : sc.body_forces) {
+      if (b.name == "air_drag") nominal = b.params.count("scale") ? b.params.at("scale") : 1.0;
+    }
+    lib.push_back({"air_drag", "scale", "-", "drag of still air on every grain (C_d of a sphere) × scale; 1 = smooth spheres in air",
+                   nominal, nominal + 10.0, 0.0, 50.0, 1.1, [](Scenario& s, double x) {
+                     s.body_forces.erase(std::remove_if(s.body_forces.begin(), s.body_forces.end(),
+                                                        [](const engine::LawChoice& c) { return c.name == "air_drag"; }),
+                                         s.body_forces.end());
+                     if (x > 0.0) s.body_forces.push_back(engine::LawChoice{"air_drag", {{"scale", x}}});
+                   }});
+  }
+  return lib;
+}
+
+namespace {
+
+struct RunSet {
+  std::vector<design::RunRecord> records;
+  std::vector<std::vector<design::Feature>> features;
+  std::vector<std::vector<double>> totals;
+  std::vector<std::vector<std::vector<double>>> cells;  // [run][cell][sample]
+};
+
+struct Runner {
+  JobRunner& runner;
+  const DiagnosisOptions& options;
+  double interval_s;
+  design::FeatureOptions features;
+  int& runs;
+  std::string phase;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+
+  RunSet run(const std::vector<std::pair<Scenario, std::uint64_t>>& jobs_in, double cost = 1.0) {
+    RunSet out;
+    out.records.resize(jobs_in.size());
+    std::mutex m;
+    std::size_t done = 0;
+    std::vector<Job> jobs;
+    for (std::size_t k = 0; k < jobs_in.size(); ++k) {
+      jobs.push_back({fmt::format("{} {}", phase, k), [&, k](int threads) {
+                        RunControl c;
+                        c.stop = options.stop;
+                        auto r = run_scenario(jobs_in[k].first, jobs_in[k].second, threads, c);
+                        if (r.partial) throw InputError("diagnosis interrupted");
+                        r.record.force = design::resample_force(r.record.force, interval_s);
+                        std::lock_guard lock(m);
+                        out.records[k] = std::move(r.record);
+                        ++done;
+                        if (options.progress) {
+                          const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                          options.progress(fmt::format("diagnose: {} {}/{} runs, {:.0f} s", phase, done, jobs_in.size(), w));
+                        }
+                      }});
+    }
+    runner.run_all(jobs);
+    runs += static_cast<int>(std::ceil(cost * static_cast<double>(jobs_in.size())));
+    for (const auto& r : out.records) {
+      out.features.push_back(design::extract_features(r, features));
+      out.totals.push_back(r.force.total_N);
+      out.cells.push_back(r.force.cell_N);
+    }
+    return out;
+  }
+};
+
+double chi2_of(const std::vector<design::FeatureDeviation>& d) {
+  double s = 0.0;
+  for (const auto& x : d) {
+    if (std::isfinite(x.z)) s += x.z * x.z;
+  }
+  return s;
+}
+
+std::vector<double> column_means(const std::vector<std::vector<design::Feature>>& runs) {
+  const auto st = design::feature_stats(runs);
+  return st.mean;
+}
+
+// Piecewise-linear surrogate of each feature over the evaluated parameter values (linear
+// beyond the ends), so the fit reuses every run made so far.
+double interpolate(const std::vector<double>& p, const std::vector<double>& y, double x) {
+  if (p.size() == 1) return y[0];
+  std::size_t i = 1;
+  while (i + 1 < p.size() && x > p[i]) ++i;
+  const double t = (x - p[i - 1]) / (p[i] - p[i - 1]);
+  return y[i - 1] + t * (y[i] - y[i - 1]);
+}
+
+std::string signed_percent(double observed, double predicted) {
+  if (!std::isfinite(observed) || !std::isfinite(predicted) || predicted == 0.0) return "";
+  return fmt::format(" ({:+.0f} %)", 100.0 * (observed - predicted) / std::abs(predicted));
+}
+
+}  // namespace
+
+DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRunner& runner, const DiagnosisOptions& o_in) {
+  DiagnosisOptions o = o_in;
+  if (o.quick) o.ensemble_seeds = std::min(o.ensemble_seeds, 3), o.fit_evaluations = 0, o.verify_seeds = 0;
+  if (o.ensemble_seeds < 2) throw InputError(fmt::format("ensemble of {} seeds: allowed: at least 2 (the issue asks for 5)", o.ensemble_seeds));
+  const auto t0 = std::chrono::steady_clock::now();
+  DiagnosisResult out;
+  const int cells = sc.barrier.load_cells;
+  // One grid: the coarser of the recording's and the load cells' sampling.
+  out.interval_s = std::max(rec_in.interval_s, 1.0 / sc.load_cell_rate_Hz);
+  design::RunRecord rec = rec_in.record;
+  rec.force = design::resample_force(rec.force, out.interval_s);
+  rec.slope_deg = sc.slope_deg.value_or(0.0);
+  rec.g_mps2 = sc.g_mps2;
+  rec.barrier_width_m = sc.barrier.width_m;
+  if (!rec.probes.empty() && !sc.probes.empty()) rec.probes[0].length_m = sc.probes[0].x_max_m - sc.probes[0].x_min_m;
+
+  std::vector<std::string> lib_notes;
+  auto lib = mechanism_library(sc, &lib_notes);
+  for (auto& n : lib_notes) out.notes.push_back(n);
+  if (!o.mechanisms.empty()) {
+    for (const auto& m : o.mechanisms) {
+      if (std::find(mechanism_names().begin(), mechanism_names().end(), m) == mechanism_names().end()) {
+        throw InputError(fmt::format("--mechanisms {}: unknown mechanism; allowed: {}", m, fmt::join(mechanism_names(), ", ")));
+      }
+    }
+    lib.erase(std::remove_if(lib.begin(), lib.end(),
+                             [&](const Mechanism& m) { return std::find(o.mechanisms.begin(), o.mechanisms.end(), m.name) == o.mechanisms.end(); }),
+              lib.end());
+  }
+  // Budget: ensemble + signatures + fit steps + verification, in scenario-run equivalents.
+  const auto planned = [&] {
+    double n = o.ensemble_seeds;
+    double worst = 1.0;
+    for (const auto& m : lib) n += m.cost_factor * o.signature_seeds, worst = std::max(worst, m.cost_factor);
+    n += worst * (o.fit_evaluations * (o.signature_seeds + 1) + o.verify_seeds);
+    return static_cast<int>(std::ceil(n));
+  };
+  if (o.budget_runs > 0) {
+    while (planned() > o.budget_runs && (o.fit_evaluations > 1 || o.verify_seeds > 3)) {
+      if (o.verify_seeds > 3) --o.verify_seeds;
+      else --o.fit_evaluations;
+    }
+    if (planned() > o.budget_runs) {
+      throw InputError(fmt::format("--budget-runs {}: this diagnosis needs at least {} runs ({} ensemble seeds, {} candidates); allowed: "
+                                   "a larger budget, --quick, or fewer --mechanisms",
+                                   o.budget_runs, planned(), o.ensemble_seeds, lib.size()));
+    }
+  }
+
+  design::FeatureOptions fo;
+  fo.summary = summary_options(sc);
+  Runner run{runner, o, out.interval_s, fo, out.runs};
+
+  // 1. The noise band: the scenario as it is, several seeds.
+  run.phase = "ensemble";
+  std::vector<std::pair<Scenario, std::uint64_t>> jobs;
+  for (int k = 0; k < o.ensemble_seeds; ++k) jobs.push_back({sc, o.first_seed + static_cast<std::uint64_t>(k)});
+  const RunSet ens = run.run(jobs);
+  const auto stats = design::feature_stats(ens.features);
+  out.feature_names = stats.names;
+  out.feature_units = stats.units;
+  const auto rec_features = design::extract_features(rec, fo);
+  double t_quiet = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < stats.names.size(); ++i) {
+    if (stats.names[i] == "t_arrival_s" && std::isfinite(stats.mean[i])) t_quiet = std::min(t_quiet, stats.mean[i] - 0.05);
+  }
+  if (std::isfinite(rec_features[0].value)) t_quiet = std::min(t_quiet, rec_features[0].value - 0.05);
+  out.noise_sd_N = design::sensor_noise_sd(rec.force, std::isfinite(t_quiet) ? t_quiet : 0.0);
+  if (out.noise_sd_N == 0.0) out.notes.push_back("sensor noise: fewer than 8 samples before the flow arrives; taken as 0");
+  const auto sens = design::sensor_sigma(rec_features, rec.force, out.noise_sd_N, fo);
+  out.before = design::compare_features(rec_features, stats, sens, o.z_threshold);
+
+  const auto mean_before = design::mean_series(ens.totals);
+  const std::size_t n = std::min(rec.force.total_N.size(), mean_before.size());
+  out.t_s.assign(rec.force.t_s.begin(), rec.force.t_s.begin() + static_cast<std::ptrdiff_t>(n));
+  out.recording_N.assign(rec.force.total_N.begin(), rec.force.total_N.begin() + static_cast<std::ptrdiff_t>(n));
+  out.before_mean_N.assign(mean_before.begin(), mean_before.begin() + static_cast<std::ptrdiff_t>(n));
+  out.rmse_before_N = design::rmse(out.recording_N, out.before_mean_N);
+  out.rmse_seed_N = design::leave_one_out_rmse(ens.totals);
+  out.rmse_floor_N = std::sqrt(out.rmse_seed_N * out.rmse_seed_N + out.noise_sd_N * out.noise_sd_N);
+  out.time_shift_s = design::best_time_shift_s(out.recording_N, out.before_mean_N, out.interval_s, 0.1);
+  {
+    const auto k = static_cast<std::ptrdiff_t>(std::llround(out.time_shift_s / out.interval_s));
+    std::vector<double> a, b;
+    for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(0, k); i < static_cast<std::ptrdiff_t>(n) + std::min<std::ptrdiff_t>(0, k); ++i) {
+      a.push_back(out.recording_N[static_cast<std::size_t>(i)]);
+      b.push_back(out.before_mean_N[static_cast<std::size_t>(i - k)]);
+    }
+    out.rmse_before_aligned_N = design::rmse(a, b);
+  }
+  std::vector<design::Channel> channels{{"total", out.recording_N, ens.totals}};
+  if (rec_in.has_cells) {
+    for (int c = 0; c < cells; ++c) {
+      design::Channel ch{fmt::format("cell{}", c + 1), rec.force.cell_N[static_cast<std::size_t>(c)], {}};
+      for (const auto& run_cells : ens.cells) ch.seeds.push_back(run_cells[static_cast<std::size_t>(c)]);
+      channels.push_back(std::move(ch));
+    }
+  }
+  out.windows = design::locate_windows(out.t_s, channels, o.window_s, out.noise_sd_N, o.window_threshold);
+
+  std::vector<const design::FeatureDeviation*> significant;
+  for (const auto& d : out.before) {
+    if (d.significant) significant.push_back(&d);
+  }
+  std::sort(significant.begin(), significant.end(), [](auto* a, auto* b) { return std::abs(a->z) > std::abs(b->z); });
+  const auto finish = [&] {
+    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  };
+  const auto where_text = [&] {
+    std::vector<std::string> parts;
+    for (std::size_t i = 0; i < std::min<std::size_t>(3, significant.size()); ++i) {
+      const auto* d = significant[i];
+      parts.push_back(fmt::format("{} {} than simulated ({:.4g} vs {:.4g} {}{}, {:+.1f}σ)", d->name, d->z > 0 ? "higher" : "lower",
+                                  d->observed, d->predicted, d->unit, signed_percent(d->observed, d->predicted), d->z));
+    }
+    std::vector<std::string> w;
+    for (const auto& x : out.windows) {
+      if (x.significant && x.channel == "total") w.push_back(fmt::format("{:.1f}–{:.1f} s", x.t_from_s, x.t_to_s));
+    }
+    std::string s = fmt::format("{}", fmt::join(parts, "; "));
+    if (!w.empty()) s += fmt::format("; the total force leaves the noise band in {} window(s) ({}{})", w.size(),
+                                     fmt::join(std::vector<std::string>(w.begin(), w.begin() + std::min<std::ptrdiff_t>(4, static_cast<std::ptrdiff_t>(w.size()))), ", "),
+                                     w.size() > 4 ? ", …" : "");
+    return s;
+  };
+  if (significant.empty()) {
+    out.verdict = "no-significant-mismatch";
+    out.summary = fmt::format(
+        "No significant mismatch: every feature of the recording lies within {:g}σ of the {}-seed ensemble (σ combines the seeds' "
+        "scatter and the recording's sensor noise of {:.3g} N). The force history's RMSE against the ensemble mean is {:.3g} N against "
+        "a floor of {:.3g} N (one seed against the others, with the sensor noise). Nothing was fitted.",
+        o.z_threshold, o.ensemble_seeds, out.noise_sd_N, out.rmse_before_N, out.rmse_floor_N);
+    return finish();
+  }
+
+  // 2. Signatures: each mechanism at its probe value (both sides of the scenario's value for a
+  // parameter it already has), seeds paired with the ensemble's, so the difference is the
+  // mechanism's and not the seeds'.
+  run.phase = "signatures";
+  std::vector<double> dz, sigma;
+  for (const auto& d : out.before) dz.push_back(d.z), sigma.push_back(d.sigma);
+  struct Variant {
+    std::size_t mechanism;
+    double probe;
+  };
+  std::vector<Variant> variants;
+  for (std::size_t m = 0; m < lib.size(); ++m) {
+    variants.push_back({m, lib[m].probe});
+    if (std::isfinite(lib[m].probe_other)) variants.push_back({m, lib[m].probe_other});
+  }
+  std::vector<std::pair<Scenario, std::uint64_t>> sig_jobs;
+  double cost = 0.0;
+  for (const auto& v : variants) {
+    cost += lib[v.mechanism].cost_factor;
+    for (int k = 0; k < o.signature_seeds; ++k) {
+      Scenario s = sc;
+      lib[v.mechanism].apply(s, v.probe);
+      sig_jobs.push_back({s, o.first_seed + static_cast<std::uint64_t>(k)});
+    }
+  }
+  const RunSet sig = run.run(sig_jobs, variants.empty() ? 1.0 : cost / static_cast<double>(variants.size()));
+  struct Point {
+    double p;
+    std::vector<std::vector<design::Feature>> features;
+    std::vector<std::vector<double>> totals;
+  };
+  std::vector<std::vector<Point>> probe_points(lib.size());  // every probe run, per mechanism, for the fit
+  std::vector<std::optional<CandidateResult>> best_variant(lib.size());
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    const auto& mech = lib[variants[v].mechanism];
+    CandidateResult c;
+    c.mechanism = mech.name, c.parameter = mech.parameter, c.unit = mech.unit;
+    c.nominal = mech.nominal, c.probe = variants[v].probe, c.lo = mech.lo, c.hi = mech.hi;
+    Point pt{c.probe, {}, {}};
+    std::vector<double> S(dz.size(), 0.0);
+    for (int k = 0; k < o.signature_seeds; ++k) {
+      const std::size_t idx = v * static_cast<std::size_t>(o.signature_seeds) + static_cast<std::size_t>(k);
+      const auto& fc = sig.features[idx];
+      const auto& fn = ens.features[static_cast<std::size_t>(k)];
+      pt.features.push_back(fc);
+      pt.totals.push_back(sig.totals[idx]);
+      for (std::size_t i = 0; i < S.size(); ++i) S[i] += (fc[i].value - fn[i].value) / o.signature_seeds;
+    }
+    probe_points[variants[v].mechanism].push_back(std::move(pt));
+    for (std::size_t i = 0; i < S.size(); ++i) c.signature_z.push_back(sigma[i] > 0.0 ? S[i] / sigma[i] : nan);
+    // The amplitude runs from the scenario's value towards this probe only (a = 1 at the probe),
+    // up to the bound on that side: the other side has its own probe.
+    const double step = c.probe - c.nominal;
+    const double a_max = ((step > 0 ? c.hi : c.lo) - c.nominal) / step;
+    c.fit = design::fit_signature(dz, c.signature_z, 0.0, a_max, 1);
+    c.parameter_estimate = c.nominal + c.fit.amplitude * step;
+    c.delta_chi2 = c.fit.chi2_none - c.fit.chi2;
+    auto& b = best_variant[variants[v].mechanism];
+    if (!b || c.fit.aic < b->fit.aic) b = std::move(c);
+  }
+  std::vector<std::size_t> order;
+  for (std::size_t m = 0; m < lib.size(); ++m) {
+    if (best_variant[m]) order.push_back(m);
+  }
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return best_variant[a]->fit.aic < best_variant[b]->fit.aic; });
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    out.candidates.push_back(*best_variant[order[r]]);
+    out.candidates.back().rank = static_cast<int>(r + 1);
+  }
+  const double chi2_none = chi2_of(out.before);
+  // A candidate explains the deviation when its amplitude is at least 3σ from zero (Δχ² ≥ 9)
+  // and it beats doing nothing by the information criterion.
+  const bool explains = !out.candidates.empty() && out.candidates.front().delta_chi2 >= 9.0 && out.candidates.front().fit.aic < chi2_none;
+  if (!explains) {
+    out.verdict = "unexplained";
+    for (const auto* d : significant) out.unexplained_features.push_back(d->name);
+    out.summary = fmt::format("The recording departs from the simulation: {}. No candidate mechanism explains it: the best, {}, reduces χ² "
+                              "by only {:.3g} (9 would be a 3σ effect). Features left unexplained: {}.",
+                              where_text(), out.candidates.empty() ? "none" : out.candidates.front().mechanism,
+                              out.candidates.empty() ? 0.0 : out.candidates.front().delta_chi2, fmt::join(out.unexplained_features, ", "));
+    return finish();
+  }
+
+  // 3. Fit the best candidate's parameter: a bounded 1-D search on the χ² of the features
+  // against the recording, starting from every run made so far (the scenario's value, the
+  // probes) and the signature's linear estimate; each step brackets the minimum with a
+  // parabola through the best point and its neighbours, or steps outward while χ² falls.
+  const std::size_t best_index = order.front();
+  const Mechanism& best = lib[best_index];
+  const auto& cand = out.candidates.front();
+  DiagnosisResult::Selected sel;
+  sel.mechanism = best.name, sel.parameter = best.parameter, sel.unit = best.unit;
+  std::vector<Point> pts{{best.nominal, ens.features, ens.totals}};
+  for (auto& p : probe_points[best_index]) pts.push_back(p);
+  // The misfit of a parameter value run with k seeds: the features' χ² against the recording,
+  // each σ² = s²·(1 + 1/k) + sensor² (one record about a k-seed mean), plus the force history's
+  // χ² over the residual windows against the ensemble's band — the whole recording counts.
+  std::vector<double> var_t(n, 0.0);
+  for (std::size_t t = 0; t < n; ++t) {
+    for (const auto& tot : ens.totals) var_t[t] += (tot[t] - out.before_mean_N[t]) * (tot[t] - out.before_mean_N[t]);
+    var_t[t] /= static_cast<double>(ens.totals.size() - 1);
+  }
+  const auto chi2_at = [&](const Point& p) {
+    const auto means = column_means(p.features);
+    const double k = static_cast<double>(p.features.size());
+    double s = 0.0;
+    for (std::size_t i = 0; i < means.size(); ++i) {
+      if (!std::isfinite(out.before[i].z) || !std::isfinite(means[i])) continue;
+      const auto it = std::find(stats.names.begin(), stats.names.end(), out.before[i].name);
+      const double sd = stats.sd[static_cast<std::size_t>(it - stats.names.begin())];
+      const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], out.before[i].sigma * out.before[i].sigma * 1e-6);
+      s += (rec_features[i].value - means[i]) * (rec_features[i].value - means[i]) / v;
+    }
+    const auto m = design::mean_series(p.totals);
+    for (double from = 0.0; from < out.t_s.back(); from += o.window_s) {
+      double r2 = 0.0, b2 = 0.0;
+      for (std::size_t t = 0; t < std::min(n, m.size()); ++t) {
+        if (!(out.t_s[t] > from && out.t_s[t] <= from + o.window_s)) continue;
+        r2 += (out.recording_N[t] - m[t]) * (out.recording_N[t] - m[t]);
+        b2 += var_t[t] * (1.0 + 1.0 / k) + out.noise_sd_N * out.noise_sd_N;
+      }
+      if (b2 > 0.0) s += r2 / b2;
+    }
+    return s;
+  };
+  // A least-squares parabola through the evaluated (value, χ²): noisy χ² from few seeds is
+  // smoothed rather than interpolated.
+  struct Parabola {
+    bool ok = false;
+    double vertex = 0.0, minimum = 0.0, a = 0.0;
+  };
+  const auto parabola = [](const std::vector<std::pair<double, double>>& pc) {
+    Parabola q;
+    if (pc.size() < 3) return q;
+    double S[5] = {0, 0, 0, 0, 0}, T[3] = {0, 0, 0};
+    for (const auto& [x, y] : pc) {
+      double xp = 1.0;
+      for (int k = 0; k < 5; ++k) {
+        S[k] += xp;
+        if (k < 3) T[k] += xp * y;
+        xp *= x;
+      }
+    }
+    // Normal equations for y = c + b·x + a·x², solved by Cramer's rule.
+    const double M[3][3] = {{S[0], S[1], S[2]}, {S[1], S[2], S[3]}, {S[2], S[3], S[4]}};
+    const auto det3 = [](const double m[3][3]) {
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    const double D = det3(M);
+    if (std::abs(D) < 1e-300) return q;
+    double Mb[3][3], Ma[3][3], Mc[3][3];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) Mc[r][c] = Mb[r][c] = Ma[r][c] = M[r][c];
+      Mc[r][0] = T[r], Mb[r][1] = T[r], Ma[r][2] = T[r];
+    }
+    const double c0 = det3(Mc) / D, b = det3(Mb) / D, a = det3(Ma) / D;
+    if (!(a > 0.0)) return q;
+    q.ok = true, q.a = a, q.vertex = -b / (2.0 * a), q.minimum = c0 - b * b / (4.0 * a);
+    return q;
+  };
+  const double tol = 0.01 * (best.hi - best.lo);
+  const auto evaluated = [&] {
+    std::vector<std::pair<double, double>> pc;
+    for (const auto& p : pts) pc.push_back({p.p, chi2_at(p)});
+    std::sort(pc.begin(), pc.end());
+    return pc;
+  };
+  const auto next_value = [&]() -> std::optional<double> {
+    const auto pc = evaluated();
+    std::size_t i = 0;
+    for (std::size_t k = 1; k < pc.size(); ++k) {
+      if (pc[k].second < pc[i].second) i = k;
+    }
+    double x;
+    const auto q = parabola(pc);
+    if (i > 0 && i + 1 < pc.size()) {
+      // Bracketed: the parabola's vertex inside the bracket, else the middle of its larger half.
+      const double lo = pc[i - 1].first, hi = pc[i + 1].first;
+      x = q.ok && q.vertex > lo + tol && q.vertex < hi - tol ? q.vertex
+          : (pc[i].first - lo > hi - pc[i].first)           ? 0.5 * (lo + pc[i].first)
+                                                             : 0.5 * (pc[i].first + hi);
+    } else {
+      // The best point is at an end of what has been run: step outward by the last spacing.
+      const std::size_t j = i == 0 ? 1 : i - 1;
+      x = std::clamp(pc[i].first + (pc[i].first - pc[j].first), best.lo, best.hi);
+    }
+    for (const auto& [p, c] : pc) {
+      if (std::abs(p - x) < tol) return std::nullopt;
+    }
+    return x;
+  };
+  run.phase = "fit";
+  std::optional<double> next = std::clamp(cand.parameter_estimate, best.lo, best.hi);
+  for (const auto& p : pts) {
+    if (next && std::abs(p.p - *next) < tol) next = next_value();
+  }
+  for (int e = 0; e < o.fit_evaluations && next; ++e) {
+    std::vector<std::pair<Scenario, std::uint64_t>> fj;
+    for (int k = 0; k <= o.signature_seeds; ++k) {
+      Scenario s = sc;
+      best.apply(s, *next);
+      fj.push_back({s, o.first_seed + static_cast<std::uint64_t>(k)});
+    }
+    const RunSet fr = run.run(fj, best.cost_factor);
+    pts.push_back({*next, fr.features, fr.totals});
+    next = next_value();
+  }
+  for (const auto& p : pts) {
+    FitPoint fp;
+    fp.value = p.p;
+    fp.chi2 = chi2_at(p);
+    fp.rmse_N = design::rmse(out.recording_N, design::mean_series(p.totals));
+    fp.seeds = static_cast<int>(p.features.size());
+    sel.evaluations.push_back(fp);
+  }
+  // The fitted value: the vertex of the parabola through the evaluations when it lies within
+  // them, else the evaluated value with the smallest χ². Its interval: where the parabola stays
+  // within Δχ² = max(1, χ²_min/ν) of its minimum (ν the features and windows less one; the
+  // scaling widens the interval when the model does not reach the noise floor).
+  std::size_t ib = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (sel.evaluations[i].chi2 < sel.evaluations[ib].chi2) ib = i;
+  }
+  const auto pc = evaluated();
+  const auto q = parabola(pc);
+  const double nu = std::max(1.0, static_cast<double>(out.before.size()) + out.t_s.back() / o.window_s - 1.0);
+  if (q.ok && q.vertex >= pc.front().first && q.vertex <= pc.back().first) {
+    sel.value = q.vertex;
+    const double d = std::sqrt(std::max(1.0, q.minimum / nu) / q.a);
+    sel.lo = std::max(best.lo, q.vertex - d), sel.hi = std::min(best.hi, q.vertex + d);
+  } else {
+    sel.value = pts[ib].p;
+    sel.lo = std::max(best.lo, pc.front().first), sel.hi = std::min(best.hi, pc.back().first);
+    out.notes.push_back("the fitted value is the best evaluated one: no parabola with a minimum inside the evaluated values");
+  }
+  if (std::abs(sel.value - best.nominal) < tol) {
+    out.warnings.push_back(fmt::format("the fit came back to the scenario's own value of {} ({}): the signature's direction did not hold "
+                                       "up in the runs", best.parameter, best.nominal));
+  }
+
+  // 4. Verify: the fitted model with the ensemble's seeds, reusing the runs already at that value.
+  std::vector<std::vector<design::Feature>> after_features;
+  std::vector<std::vector<double>> after_totals;
+  for (const auto& p : pts) {
+    if (std::abs(p.p - sel.value) < 1e-12 * std::max(1.0, std::abs(sel.value))) after_features = p.features, after_totals = p.totals;
+  }
+  if (o.verify_seeds > 0) {
+    run.phase = "verify";
+    std::vector<std::pair<Scenario, std::uint64_t>> vj;
+    for (int k = static_cast<int>(after_features.size()); k < o.verify_seeds; ++k) {
+      Scenario s = sc;
+      best.apply(s, sel.value);
+      vj.push_back({s, o.first_seed + static_cast<std::uint64_t>(k)});
+    }
+    if (!vj.empty()) {
+      const RunSet vr = run.run(vj, best.cost_factor);
+      for (const auto& f : vr.features) after_features.push_back(f);
+      for (const auto& t : vr.totals) after_totals.push_back(t);
+    }
+  }
+  out.selected = sel;
+  if (after_features.size() >= 2) {
+    const auto st_after = design::feature_stats(after_features);
+    out.after = design::compare_features(rec_features, st_after, sens, o.z_threshold);
+  }
+  const std::string fitted = fmt::format("Fitted: {} = {:.4g} {} (interval {:.4g}–{:.4g}; the scenario had {:.4g})", best.parameter,
+                                         sel.value, best.unit, sel.lo, sel.hi, best.nominal);
+  const std::string what = fmt::format("What was left out: {} ({}), ranked first of {} candidates (Δχ² = {:.3g} against doing nothing)",
+                                       best.name, best.what, out.candidates.size(), cand.delta_chi2);
+  if (after_totals.empty()) {
+    // Quick: the ranking and the estimate come from the signatures alone.
+    out.verdict = "explained";
+    out.warnings.push_back("quick: the fitted model was not re-run, so the improvement is not shown; run without --quick to verify");
+    out.summary = fmt::format("Where: {}. {}. {}, from the signatures and probe runs only (quick).", where_text(), what, fitted);
+    return finish();
+  }
+  const auto mean_after = design::mean_series(after_totals);
+  out.after_mean_N.assign(mean_after.begin(), mean_after.begin() + static_cast<std::ptrdiff_t>(std::min(n, mean_after.size())));
+  out.rmse_after_N = design::rmse(out.recording_N, out.after_mean_N);
+  const double excess_before = out.rmse_before_N * out.rmse_before_N - out.rmse_floor_N * out.rmse_floor_N;
+  const double excess_after = *out.rmse_after_N * *out.rmse_after_N - out.rmse_floor_N * out.rmse_floor_N;
+  if (excess_before > 0.0) out.improvement = 1.0 - excess_after / excess_before;
+  // Significant: at least half the misfit above the floor removed (the issue's test asks three
+  // quarters), and fewer features outside the band than before.
+  std::size_t sig_after = 0;
+  for (const auto& d : out.after) sig_after += d.significant ? 1 : 0;
+  out.improvement_significant = out.improvement && *out.improvement >= 0.5 && (out.after.empty() || sig_after < significant.size());
+  out.verdict = out.improvement_significant ? "explained" : "unexplained";
+  for (const auto& d : out.after) {
+    if (d.significant) out.unexplained_features.push_back(d.name);
+  }
+  out.summary = fmt::format(
+      "Where: {}. {}. {}. Fit: the RMSE of the total force against the recording went from {:.3g} N to {:.3g} N with a floor of {:.3g} "
+      "N, {} of the misfit above the floor removed{}; features still outside {:g}σ: {}.",
+      where_text(), what, fitted, out.rmse_before_N, *out.rmse_after_N, out.rmse_floor_N,
+      out.improvement ? fmt::format("{:.0f} %", 100.0 * *out.improvement) : std::string("none"),
+      out.improvement_significant ? " (significant)" : " (not significant)", o.z_threshold,
+      out.unexplained_features.empty() ? std::string("none") : fmt::format("{}", fmt::join(out.unexplained_features, ", ")));
+  if (!out.unexplained_features.empty()) {
+    out.notes.push_back("a pair of mechanisms (the best with the next) is not tried yet: features remain outside the band");
+  }
+  return finish();
+}
+
+}  // namespace rampart::data

@@ -1,0 +1,145 @@
+#include <rampart/data/recording.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <rampart/data/csv_table.h>
+#include <rampart/design/similitude.h>
+#include <rampart/engine/error.h>
+#include <nlohmann/json.hpp>
+
+namespace rampart::data {
+
+namespace {
+
+// Times strictly increasing and evenly spaced to within half a sample: a gap is an error, since
+// every feature assumes a continuous record.
+double check_times(const CsvTable& t, std::size_t col, const std::vector<double>& ts) {
+  if (ts.size() < 2) throw InputError(fmt::format("{}: fewer than 2 rows; allowed: a time series", t.source()));
+  std::vector<double> d;
+  for (std::size_t i = 1; i < ts.size(); ++i) {
+    if (!(ts[i] > ts[i - 1])) {
+      throw InputError(fmt::format("{}: t_s {} after {}: time must increase strictly", t.where(i, col), ts[i], ts[i - 1]));
+    }
+    d.push_back(ts[i] - ts[i - 1]);
+  }
+  std::vector<double> sorted = d;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (d[i] > 1.5 * median) {
+      throw InputError(fmt::format("{}: a gap of {:.6g} s before t_s {} (the record is sampled every {:.6g} s); allowed: a "
+                                   "continuous record",
+                                   t.where(i + 1, col), d[i], ts[i + 1], median));
+    }
+  }
+  return median;
+}
+
+}  // namespace
+
+Recording read_recording(const RecordingFiles& files, int expected_cells, double probe_length_m) {
+  Recording rec;
+  rec.files = files;
+  const auto t = CsvTable::read(files.force_csv);
+  const std::size_t tc = t.column("t_s");
+  // Every column names its quantity with a unit suffix (design/similitude.h); force columns are N.
+  std::vector<std::pair<int, std::size_t>> cells;
+  std::optional<std::size_t> total;
+  for (std::size_t c = 0; c < t.header().size(); ++c) {
+    const std::string& h = t.header()[c];
+    if (c == tc) continue;
+    if (!design::scaling_for_column(h)) {
+      throw InputError(fmt::format("{}: column '{}' carries no unit suffix; allowed: t_s, F_total_N, F_cell<k>_N", t.where_header(c), h));
+    }
+    if (h == "F_total_N") {
+      total = c;
+    } else if (h.rfind("F_cell", 0) == 0 && h.size() > 8 && h.substr(h.size() - 2) == "_N") {
+      const std::string k = h.substr(6, h.size() - 8);
+      if (k.empty() || !std::all_of(k.begin(), k.end(), ::isdigit)) {
+        throw InputError(fmt::format("{}: column '{}': allowed: F_cell<k>_N with k = 1, 2, …", t.where_header(c), h));
+      }
+      cells.push_back({std::stoi(k), c});
+    } else {
+      throw InputError(fmt::format("{}: column '{}' is not a force record; allowed: t_s, F_total_N, F_cell<k>_N", t.where_header(c), h));
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (cells[i].first != static_cast<int>(i + 1)) {
+      throw InputError(fmt::format("{}: cell columns F_cell1_N … must be numbered from 1 without a gap; found F_cell{}_N",
+                                   t.where_header(cells[i].second), cells[i].first));
+    }
+  }
+  if (!total && cells.empty()) throw InputError(fmt::format("{}: no force column; allowed: F_total_N and/or F_cell<k>_N", t.source()));
+  if (!cells.empty() && static_cast<int>(cells.size()) != expected_cells) {
+    throw InputError(fmt::format("{}: {} load-cell columns, but the scenario's barrier has {} load cells", t.source(), cells.size(),
+                                 expected_cells));
+  }
+  auto& f = rec.record.force;
+  f.t_s = t.numeric_column(tc);
+  rec.interval_s = check_times(t, tc, f.t_s);
+  for (const auto& [k, c] : cells) f.cell_N.push_back(t.numeric_column(c));
+  if (total) {
+    f.total_N = t.numeric_column(*total);
+  } else {
+    f.total_N.assign(f.t_s.size(), 0.0);
+    for (const auto& cn : f.cell_N) {
+      for (std::size_t i = 0; i < cn.size(); ++i) f.total_N[i] += cn[i];
+    }
+  }
+  if (f.cell_N.empty()) f.cell_N.push_back(f.total_N);
+  rec.has_cells = !cells.empty();
+  rec.has_total = total.has_value();
+  f.cell_height_m.assign(f.cell_N.size(), 0.0);
+
+  if (files.probe_csv) {
+    const auto p = CsvTable::read(*files.probe_csv);
+    design::ProbeRecord pr;
+    pr.name = "recording";
+    pr.length_m = probe_length_m;
+    const std::size_t pt = p.column("t_s");
+    pr.t_s = p.numeric_column(pt);
+    if (pr.t_s.size() >= 2) check_times(p, pt, pr.t_s);
+    pr.v_mps = p.numeric_column(p.column("v_mean_mps"));
+    pr.h_flow_m = p.numeric_column(p.column("h_flow_m"));
+    if (auto n = p.find_column("n_particles")) {
+      pr.n_particles = p.numeric_column(*n);
+    } else {
+      // Without counts every sample with a flow height is read.
+      for (double h : pr.h_flow_m) pr.n_particles.push_back(h > 0.0 ? 1e9 : 0.0);
+    }
+    pr.mass_kg.assign(pr.t_s.size(), 0.0);  // unknown: the probe's α is not computed from a recording
+    rec.record.probes.push_back(std::move(pr));
+  }
+  if (files.observed_json) {
+    std::ifstream in(*files.observed_json);
+    if (!in) throw IoError(fmt::format("{}: cannot read the file", files.observed_json->string()));
+    nlohmann::json j;
+    try {
+      in >> j;
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(fmt::format("{}: not JSON: {}", files.observed_json->string(), e.what()));
+    }
+    if (!j.is_object()) throw InputError(fmt::format("{}: must be a JSON object", files.observed_json->string()));
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (!it.value().is_number() || !std::isfinite(it.value().get<double>())) {
+        throw InputError(fmt::format("{}: {} {}: must be a finite number", files.observed_json->string(), it.key(), it.value().dump()));
+      }
+      const double v = it.value().get<double>();
+      if (it.key() == "deposit_height_m") {
+        rec.record.h_deposit_m = v;
+      } else if (it.key() == "retained_mass_kg") {
+        rec.record.m_retained_kg = v;
+      } else {
+        throw InputError(fmt::format("{}: {}: unknown key; allowed: deposit_height_m, retained_mass_kg", files.observed_json->string(),
+                                     it.key()));
+      }
+    }
+  }
+  return rec;
+}
+
+}  // namespace rampart::data

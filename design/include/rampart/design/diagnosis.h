@@ -1,0 +1,111 @@
+#pragma once
+// The numbers of a mismatch diagnosis (issue 7), pure functions of records: the features read
+// off a flume record, the ensemble statistics of simulated seeds, the comparison with a
+// recording in units of the combined scatter, the RMSE floor, the time shift, the windows and
+// load cells where the residual leaves the noise band, and the fit of a mechanism's signature
+// to the observed deviation. The runs themselves are made by data/diagnosis_run.
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <rampart/design/run_record.h>
+
+namespace rampart::design {
+
+struct Feature {
+  std::string name, unit;
+  double value = 0.0;  // NaN when the record cannot give it (no probe, no deposit, no arrival)
+};
+
+struct FeatureOptions {
+  SummaryOptions summary;
+  double decay_delay_s = 0.1;       // post-peak decay: 20 ms mean over (t_peak + delay, t_peak + delay + window]
+  double decay_window_s = 0.2;      //   over the smoothed peak
+  double second_peak_gap_s = 0.15;  // a second peak: the largest 20 ms mean from t_peak + gap to the late window
+};
+
+// arrival, rise time, 1-sample and 20 ms peaks and the peak time, post-peak decay, second peak,
+// late force, late share of each cell, deposit height, retained mass, probe v and h_f.
+std::vector<Feature> extract_features(const RunRecord& record, const FeatureOptions& options = {});
+
+// The force record as means over windows of interval_s from t = 0 (a load cell of that rate),
+// so records of different rates compare on one grid. interval_s must not be finer than the
+// record's own sampling (then it is returned unchanged).
+ForceRecord resample_force(const ForceRecord& force, double interval_s);
+
+// Robust σ of the recording's sensor noise from its samples before t_before_s (first
+// differences, design/signal.h); 0 when fewer than 8 samples lie there.
+double sensor_noise_sd(const ForceRecord& recording, double t_before_s);
+
+struct FeatureStats {
+  std::vector<std::string> names, units;
+  std::vector<double> mean, sd;    // over the runs that give the feature (NaN when none)
+  std::vector<std::size_t> n;
+};
+FeatureStats feature_stats(const std::vector<std::vector<Feature>>& runs);
+
+struct FeatureDeviation {
+  std::string name, unit;
+  double observed = 0.0, predicted = 0.0;
+  double sigma = 0.0;       // √(s²·(1 + 1/n) + sensor²): scatter of one record about an n-seed mean
+  double z = 0.0;           // (observed − predicted)/σ
+  bool significant = false; // |z| ≥ threshold
+};
+// The sensor part of each feature's σ from the recording's noise σ_s: σ_s for the one-sample
+// peak, σ_s/√w for 20 ms means (w samples), σ_s/√(samples in the window) for window means,
+// σ_s/slope for the arrival; 0 for deposit and probe features.
+std::vector<double> sensor_sigma(const std::vector<Feature>& observed, const ForceRecord& recording, double noise_sd_N,
+                                 const FeatureOptions& options);
+// The two-sided quantile of Student's t with `dof` degrees of freedom for the tail probability
+// that |z| ≥ z_normal has under a normal law (3 → p = 0.0027): a band estimated from n seeds is
+// itself uncertain, so the deviation of one record from an n-seed mean must reach
+// t_{n−1} rather than z (n = 5: 6.6 for 3σ; n = 20: 3.4).
+double student_t_threshold(double z_normal, double dof);
+
+// significant: |z| ≥ student_t_threshold(z_threshold, n − 1) of the feature's seed count n.
+std::vector<FeatureDeviation> compare_features(const std::vector<Feature>& observed, const FeatureStats& ensemble,
+                                               const std::vector<double>& sensor_sigma, double z_threshold = 3.0);
+
+// Series helpers on one grid (common length).
+double rmse(std::span<const double> a, std::span<const double> b);
+std::vector<double> mean_series(const std::vector<std::vector<double>>& series, std::optional<std::size_t> leave_out = {});
+// RMSE of one seed against the mean of the others, as an RMS over the seeds: what a perfect
+// model scores against one record, before sensor noise.
+double leave_one_out_rmse(const std::vector<std::vector<double>>& seeds);
+// The shift s (|s| ≤ max_shift_s, in samples of interval_s) minimising the RMSE of
+// recording(t) against model(t − s) over their overlap: positive when the recording is late.
+double best_time_shift_s(std::span<const double> recording, std::span<const double> model, double interval_s,
+                         double max_shift_s);
+
+struct ResidualWindow {
+  std::string channel;          // "total", "cell1", …
+  double t_from_s = 0.0, t_to_s = 0.0;
+  double mean_residual_N = 0.0; // recording − ensemble mean: its sign is the direction
+  double rms_residual_N = 0.0;
+  double rms_band_N = 0.0;      // what the seeds' own scatter and the sensor give in this window
+  bool significant = false;     // rms_residual > threshold · rms_band
+};
+// Residual of the recording against the ensemble mean in consecutive windows, per channel;
+// channels[k] holds the recording's series and the seeds' series of one channel.
+struct Channel {
+  std::string name;
+  std::vector<double> recording;
+  std::vector<std::vector<double>> seeds;
+};
+std::vector<ResidualWindow> locate_windows(const std::vector<double>& t_s, const std::vector<Channel>& channels,
+                                           double window_s, double noise_sd_N, double threshold = 3.0);
+
+// A mechanism's signature — how the features move (paired by seed) when it is switched on at a
+// probe value — fitted to the observed deviation: Δ_obs ≈ a·S in units of σ, a ∈ [a_min, a_max]
+// (a = 1: the probe value). chi² of the residual over the significant-or-not features alike,
+// AIC = chi² + 2·(parameters).
+struct SignatureFit {
+  double amplitude = 0.0, amplitude_sd = 0.0;
+  double chi2 = 0.0, chi2_none = 0.0, aic = 0.0;
+  std::vector<double> residual_z;  // per feature, after the fit
+};
+SignatureFit fit_signature(const std::vector<double>& deviation_z, const std::vector<double>& signature_z, double a_min,
+                           double a_max, int parameters = 1);
+
+}  // namespace rampart::design

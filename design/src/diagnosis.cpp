@@ -1,0 +1,353 @@
+#include <rampart/design/diagnosis.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <rampart/design/signal.h>
+#include <rampart/engine/error.h>
+
+namespace rampart::design {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+double sample_interval(const ForceRecord& f) {
+  return f.t_s.size() >= 2 ? (f.t_s.back() - f.t_s.front()) / static_cast<double>(f.t_s.size() - 1) : 0.0;
+}
+
+std::size_t smoothing_samples(const ForceRecord& f, const SummaryOptions& o) {
+  const double dt = sample_interval(f);
+  return dt > 0.0 ? static_cast<std::size_t>(std::max(1.0, std::round(o.smoothing_window_s / dt))) : 1;
+}
+
+double max_over(const std::vector<double>& t, const std::vector<double>& v, double from, double to) {
+  double m = nan;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] > from && t[i] <= to) m = std::isnan(m) ? v[i] : std::max(m, v[i]);
+  }
+  return m;
+}
+
+double mean_or_nan(const std::vector<double>& t, const std::vector<double>& v, double from, double to) {
+  double s = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] > from && t[i] <= to) s += v[i], ++n;
+  }
+  return n ? s / static_cast<double>(n) : nan;
+}
+
+double opt(const std::optional<double>& v) { return v ? *v : nan; }
+
+}  // namespace
+
+std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& o) {
+  const RunSummary s = summarize(r, o.summary);
+  const auto& f = r.force;
+  const auto smooth = centred_moving_average(f.total_N, smoothing_samples(f, o.summary));
+  const double t_end = f.t_s.empty() ? 0.0 : f.t_s.back();
+  const double tp = s.t_peak_smoothed_s;
+  std::vector<Feature> out;
+  const double ta = opt(s.t_arrival_s);
+  out.push_back({"t_arrival_s", "s", ta});
+  out.push_back({"t_rise_s", "s", std::isnan(ta) ? nan : tp - ta});
+  out.push_back({"F_peak_N", "N", s.F_peak_N});
+  out.push_back({"F_peak_20ms_N", "N", s.F_peak_smoothed_N});
+  out.push_back({"t_peak_s", "s", tp});
+  const double decay = mean_or_nan(f.t_s, smooth, tp + o.decay_delay_s, tp + o.decay_delay_s + o.decay_window_s);
+  out.push_back({"decay_ratio", "1", s.F_peak_smoothed_N > 0.0 ? decay / s.F_peak_smoothed_N : nan});
+  out.push_back({"F_second_peak_N", "N", max_over(f.t_s, smooth, tp + o.second_peak_gap_s, t_end - o.summary.late_window_s)});
+  out.push_back({"F_late_N", "N", s.F_late_N});
+  for (std::size_t c = 0; c < s.F_late_cell_N.size(); ++c) {
+    out.push_back({fmt::format("late_share_cell{}", c + 1), "1", s.F_late_N != 0.0 ? s.F_late_cell_N[c] / s.F_late_N : nan});
+  }
+  out.push_back({"h_deposit_m", "m", opt(s.h_deposit_m)});
+  out.push_back({"m_retained_kg", "kg", opt(s.m_retained_kg)});
+  out.push_back({"v_probe_mps", "m/s", opt(s.v_probe_mps)});
+  out.push_back({"h_flow_m", "m", opt(s.h_flow_m)});
+  return out;
+}
+
+ForceRecord resample_force(const ForceRecord& f, double interval_s) {
+  const double dt = sample_interval(f);
+  if (f.t_s.size() < 2 || interval_s <= dt * (1.0 + 1e-9)) return f;
+  ForceRecord out;
+  out.cell_height_m = f.cell_height_m;
+  out.cell_N.resize(f.cell_N.size());
+  // A load-cell sample is the mean over the window ending at its time, so window k holds the
+  // samples with k·w < t ≤ (k+1)·w (window_means of signal.h is [start, end): not this).
+  const auto window_of = [&](double t) { return static_cast<long>(std::ceil(t / interval_s - 1e-9)) - 1; };
+  const auto group = [&](const std::vector<double>& v, std::vector<double>& o, bool times) {
+    long current = window_of(f.t_s.front());
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i <= v.size(); ++i) {
+      const long k = i < v.size() ? window_of(f.t_s[i]) : current + 1;
+      if (k != current) {
+        if (n) o.push_back(times ? (static_cast<double>(current) + 1.0) * interval_s : sum / static_cast<double>(n));
+        current = k, sum = 0.0, n = 0;
+      }
+      if (i < v.size()) sum += v[i], ++n;
+    }
+  };
+  group(f.total_N, out.t_s, true);
+  group(f.total_N, out.total_N, false);
+  for (std::size_t c = 0; c < f.cell_N.size(); ++c) group(f.cell_N[c], out.cell_N[c], false);
+  return out;
+}
+
+double sensor_noise_sd(const ForceRecord& rec, double t_before_s) {
+  std::vector<double> before;
+  for (std::size_t i = 0; i < rec.t_s.size() && rec.t_s[i] < t_before_s; ++i) before.push_back(rec.total_N[i]);
+  if (before.size() < 8) return 0.0;
+  std::vector<double> d;
+  for (std::size_t i = 1; i < before.size(); ++i) d.push_back(std::abs(before[i] - before[i - 1]));
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  return 1.4826 * d[d.size() / 2] / std::sqrt(2.0);
+}
+
+FeatureStats feature_stats(const std::vector<std::vector<Feature>>& runs) {
+  FeatureStats st;
+  if (runs.empty()) return st;
+  const std::size_t k = runs.front().size();
+  for (std::size_t i = 0; i < k; ++i) {
+    st.names.push_back(runs.front()[i].name);
+    st.units.push_back(runs.front()[i].unit);
+    std::vector<double> v;
+    for (const auto& r : runs) {
+      if (r.size() != k || r[i].name != st.names.back()) throw std::logic_error("feature_stats: runs with different features");
+      if (std::isfinite(r[i].value)) v.push_back(r[i].value);
+    }
+    double m = 0.0;
+    for (double x : v) m += x;
+    m = v.empty() ? nan : m / static_cast<double>(v.size());
+    double ss = 0.0;
+    for (double x : v) ss += (x - m) * (x - m);
+    st.mean.push_back(m);
+    st.sd.push_back(v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : nan);
+    st.n.push_back(v.size());
+  }
+  return st;
+}
+
+std::vector<double> sensor_sigma(const std::vector<Feature>& obs, const ForceRecord& rec, double noise, const FeatureOptions& o) {
+  const double dt = sample_interval(rec);
+  const double w = static_cast<double>(smoothing_samples(rec, o.summary));
+  const auto value = [&](const char* name) {
+    for (const auto& f : obs) {
+      if (f.name == name) return f.value;
+    }
+    return nan;
+  };
+  const double n_late = dt > 0.0 ? std::max(1.0, o.summary.late_window_s / dt) : 1.0;
+  const double n_decay = dt > 0.0 ? std::max(1.0, o.decay_window_s / dt) : 1.0;
+  // The slope of the 20 ms mean at the arrival turns force noise into time noise.
+  double slope = nan;
+  const double ta = value("t_arrival_s");
+  if (std::isfinite(ta) && rec.t_s.size() > 2) {
+    const auto smooth = centred_moving_average(rec.total_N, static_cast<std::size_t>(w));
+    const double a = mean_or_nan(rec.t_s, smooth, ta - 0.5 * o.summary.smoothing_window_s - dt, ta - 0.5 * o.summary.smoothing_window_s);
+    const double b = mean_or_nan(rec.t_s, smooth, ta + 0.5 * o.summary.smoothing_window_s - dt, ta + 0.5 * o.summary.smoothing_window_s);
+    slope = (b - a) / o.summary.smoothing_window_s;
+  }
+  std::vector<double> out;
+  for (const auto& f : obs) {
+    double s = 0.0;
+    if (f.name == "F_peak_N") s = noise;
+    else if (f.name == "F_peak_20ms_N" || f.name == "F_second_peak_N") s = noise / std::sqrt(w);
+    else if (f.name == "F_late_N") s = noise / std::sqrt(n_late);
+    else if (f.name == "decay_ratio") s = noise / std::sqrt(n_decay) / std::max(value("F_peak_20ms_N"), 1e-300);
+    else if (f.name.rfind("late_share_cell", 0) == 0) s = noise / std::sqrt(n_late) / std::max(std::abs(value("F_late_N")), 1e-300);
+    else if (f.name == "t_arrival_s" || f.name == "t_rise_s") s = std::isfinite(slope) && slope > 0.0 ? noise / slope : 0.0;
+    out.push_back(s);
+  }
+  return out;
+}
+
+namespace {
+
+// Regularised incomplete beta I_x(a, b) by its continued fraction (Lentz's method), the
+// standard route to Student's t distribution function.
+double incomplete_beta(double a, double b, double x) {
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  const double ln_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
+  if (x > (a + 1.0) / (a + b + 2.0)) return 1.0 - incomplete_beta(b, a, 1.0 - x);
+  const double tiny = 1e-300;
+  double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
+  d = 1.0 / (std::abs(d) < tiny ? tiny : d);
+  double f = d;
+  for (int m = 1; m < 300; ++m) {
+    for (int step = 0; step < 2; ++step) {
+      const double num = step == 0 ? m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m))
+                                   : -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1));
+      d = 1.0 + num * d;
+      d = 1.0 / (std::abs(d) < tiny ? tiny : d);
+      c = 1.0 + num / c;
+      c = std::abs(c) < tiny ? tiny : c;
+      f *= c * d;
+    }
+    if (std::abs(c * d - 1.0) < 1e-14) break;
+  }
+  return std::exp(ln_front) * f / a;
+}
+
+// P(|T| ≥ t) for Student's t with nu degrees of freedom.
+double t_two_sided_tail(double t, double nu) { return incomplete_beta(0.5 * nu, 0.5, nu / (nu + t * t)); }
+
+}  // namespace
+
+double student_t_threshold(double z, double dof) {
+  if (!(dof >= 1.0)) return std::numeric_limits<double>::infinity();
+  const double p = std::erfc(z / std::sqrt(2.0));
+  double lo = z, hi = z;
+  while (t_two_sided_tail(hi, dof) > p) hi *= 2.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (t_two_sided_tail(mid, dof) > p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+std::vector<FeatureDeviation> compare_features(const std::vector<Feature>& obs, const FeatureStats& ens,
+                                               const std::vector<double>& sensor, double threshold) {
+  std::vector<FeatureDeviation> out;
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    FeatureDeviation d;
+    d.name = obs[i].name;
+    d.unit = obs[i].unit;
+    d.observed = obs[i].value;
+    const auto it = std::find(ens.names.begin(), ens.names.end(), d.name);
+    if (it == ens.names.end()) continue;
+    const std::size_t k = static_cast<std::size_t>(it - ens.names.begin());
+    d.predicted = ens.mean[k];
+    const double sd = ens.sd[k];
+    const double n = static_cast<double>(ens.n[k]);
+    if (!std::isfinite(d.observed) || !std::isfinite(d.predicted) || !std::isfinite(sd)) {
+      d.sigma = d.z = nan;
+      out.push_back(d);
+      continue;
+    }
+    const double s2 = sd * sd * (1.0 + 1.0 / n) + (i < sensor.size() ? sensor[i] * sensor[i] : 0.0);
+    // A feature every seed gives identically (all mass retained) still has round-off scatter.
+    d.sigma = std::max(std::sqrt(s2), 1e-6 * std::abs(d.predicted) + 1e-12);
+    d.z = (d.observed - d.predicted) / d.sigma;
+    d.significant = std::abs(d.z) >= student_t_threshold(threshold, n - 1.0);
+    out.push_back(d);
+  }
+  return out;
+}
+
+double rmse(std::span<const double> a, std::span<const double> b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  if (n == 0) return nan;
+  double s = 0.0;
+  for (std::size_t i = 0; i < n; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(s / static_cast<double>(n));
+}
+
+std::vector<double> mean_series(const std::vector<std::vector<double>>& series, std::optional<std::size_t> leave_out) {
+  std::size_t n = std::numeric_limits<std::size_t>::max();
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    if (leave_out && *leave_out == k) continue;
+    n = std::min(n, series[k].size());
+    ++count;
+  }
+  if (count == 0) return {};
+  std::vector<double> m(n, 0.0);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    if (leave_out && *leave_out == k) continue;
+    for (std::size_t i = 0; i < n; ++i) m[i] += series[k][i] / static_cast<double>(count);
+  }
+  return m;
+}
+
+double leave_one_out_rmse(const std::vector<std::vector<double>>& seeds) {
+  if (seeds.size() < 2) return nan;
+  double s = 0.0;
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const double r = rmse(seeds[k], mean_series(seeds, k));
+    s += r * r;
+  }
+  return std::sqrt(s / static_cast<double>(seeds.size()));
+}
+
+double best_time_shift_s(std::span<const double> rec, std::span<const double> model, double dt, double max_shift_s) {
+  const int max_k = static_cast<int>(std::round(max_shift_s / dt));
+  double best = std::numeric_limits<double>::infinity();
+  int best_k = 0;
+  const int n = static_cast<int>(std::min(rec.size(), model.size()));
+  for (int k = -max_k; k <= max_k; ++k) {
+    double s = 0.0;
+    int m = 0;
+    for (int i = std::max(0, k); i < std::min(n, n + k); ++i) {
+      const double e = rec[static_cast<std::size_t>(i)] - model[static_cast<std::size_t>(i - k)];
+      s += e * e;
+      ++m;
+    }
+    if (m > n / 2 && s / m < best) best = s / m, best_k = k;
+  }
+  return best_k * dt;
+}
+
+std::vector<ResidualWindow> locate_windows(const std::vector<double>& t, const std::vector<Channel>& channels, double window_s,
+                                           double noise, double threshold) {
+  std::vector<ResidualWindow> out;
+  if (t.empty()) return out;
+  for (const auto& ch : channels) {
+    const auto mean = mean_series(ch.seeds);
+    const std::size_t n = std::min({t.size(), ch.recording.size(), mean.size()});
+    const double ns = static_cast<double>(ch.seeds.size());
+    for (double from = 0.0; from < t[n - 1]; from += window_s) {
+      double sr = 0.0, sr2 = 0.0, sb2 = 0.0;
+      std::size_t m = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!(t[i] > from && t[i] <= from + window_s)) continue;
+        const double r = ch.recording[i] - mean[i];
+        double v = 0.0;
+        for (const auto& s : ch.seeds) v += (s[i] - mean[i]) * (s[i] - mean[i]);
+        v = ns > 1 ? v / (ns - 1.0) : 0.0;
+        sr += r, sr2 += r * r, sb2 += v * (1.0 + 1.0 / ns) + noise * noise;
+        ++m;
+      }
+      if (m == 0) continue;
+      ResidualWindow w;
+      w.channel = ch.name;
+      w.t_from_s = from;
+      w.t_to_s = from + window_s;
+      w.mean_residual_N = sr / static_cast<double>(m);
+      w.rms_residual_N = std::sqrt(sr2 / static_cast<double>(m));
+      w.rms_band_N = std::sqrt(sb2 / static_cast<double>(m));
+      w.significant = w.rms_residual_N > threshold * std::max(w.rms_band_N, 1e-12);
+      out.push_back(w);
+    }
+  }
+  return out;
+}
+
+SignatureFit fit_signature(const std::vector<double>& d, const std::vector<double>& s, double a_min, double a_max, int p) {
+  SignatureFit f;
+  double ds = 0.0, ss = 0.0, dd = 0.0;
+  for (std::size_t i = 0; i < std::min(d.size(), s.size()); ++i) {
+    if (!std::isfinite(d[i]) || !std::isfinite(s[i])) continue;
+    ds += d[i] * s[i], ss += s[i] * s[i], dd += d[i] * d[i];
+  }
+  f.chi2_none = dd;
+  f.amplitude = ss > 0.0 ? std::clamp(ds / ss, a_min, a_max) : 0.0;
+  f.amplitude_sd = ss > 0.0 ? 1.0 / std::sqrt(ss) : std::numeric_limits<double>::infinity();
+  f.chi2 = 0.0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double r = (i < s.size() && std::isfinite(d[i]) && std::isfinite(s[i])) ? d[i] - f.amplitude * s[i] : nan;
+    f.residual_z.push_back(r);
+    if (std::isfinite(r)) f.chi2 += r * r;
+  }
+  f.aic = f.chi2 + 2.0 * p;
+  return f;
+}
+
+}  // namespace rampart::design

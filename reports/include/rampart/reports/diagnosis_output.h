@@ -1,0 +1,20 @@
+#pragma once
+// What `rampart diagnose` writes into its output folder: diagnosis.json (mismatch, candidates,
+// selected, RMSE before/after/floor, improvement, verdict, summary), diagnosis-force.csv (the
+// recording and the ensemble means before and after on one grid), diagnosis-features.csv and
+// diagnosis-candidates.csv. Every file is written atomically.
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+#include <rampart/data/diagnosis_run.h>
+#include <rampart/reports/hand_check_output.h>
+
+namespace rampart::reports {
+
+nlohmann::ordered_json diagnosis_json(const data::DiagnosisResult& result, const Provenance& provenance,
+                                      const data::RecordingFiles& recording);
+
+nlohmann::ordered_json write_diagnosis_outputs(const std::filesystem::path& dir, const data::DiagnosisResult& result,
+                                               const Provenance& provenance, const data::RecordingFiles& recording);
+
+}  // namespace rampart::reports

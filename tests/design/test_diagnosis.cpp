@@ -1,0 +1,147 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include <rampart/design/diagnosis.h>
+
+using namespace rampart;
+
+namespace {
+
+// A synthetic flume record: 0 until 0.5 s, a rise to a 10 N peak at 0.6 s, decay to 6 N.
+design::RunRecord synthetic(double shift_s = 0.0, double noise = 0.0, unsigned seed = 1) {
+  design::RunRecord r;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  r.force.cell_height_m = {0.025, 0.075};
+  r.force.cell_N.resize(2);
+  for (int i = 1; i <= 2000; ++i) {
+    const double t = i * 0.001;
+    const double u = t - shift_s;
+    double f = 0.0;
+    if (u > 0.5 && u <= 0.6) f = 100.0 * (u - 0.5);
+    if (u > 0.6) f = 6.0 + 4.0 * std::exp(-(u - 0.6) / 0.1);
+    f += noise * n(rng);
+    r.force.t_s.push_back(t);
+    r.force.total_N.push_back(f);
+    r.force.cell_N[0].push_back(0.75 * f);
+    r.force.cell_N[1].push_back(0.25 * f);
+  }
+  r.h_deposit_m = 0.1;
+  return r;
+}
+
+double value(const std::vector<design::Feature>& f, const char* name) {
+  for (const auto& x : f) {
+    if (x.name == name) return x.value;
+  }
+  FAIL("no feature ", name);
+  return 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("features of a record: arrival, rise, peaks, decay, late force and the cells' shares") {
+  design::FeatureOptions o;
+  o.summary.arrival_threshold_N = 1.05;
+  o.summary.late_window_s = 0.3;
+  const auto f = design::extract_features(synthetic(), o);
+  CHECK(value(f, "t_arrival_s") == doctest::Approx(0.511));   // first sample above 1.05 N
+  CHECK(value(f, "F_peak_N") == doctest::Approx(10.0).epsilon(1e-6));
+  CHECK(value(f, "t_peak_s") == doctest::Approx(0.6).epsilon(0.02));
+  CHECK(value(f, "t_rise_s") == doctest::Approx(0.6 - 0.511).epsilon(0.1));
+  // 20 ms mean over (0.7, 0.9]: 6 + 4·e^(−(t−0.6)/0.1), over the smoothed peak just below 10.
+  const double decay = 6.0 + 4.0 * 0.1 / 0.2 * (std::exp(-1.0) - std::exp(-3.0));
+  CHECK(value(f, "decay_ratio") == doctest::Approx(decay / value(f, "F_peak_20ms_N")).epsilon(0.01));
+  CHECK(value(f, "F_late_N") == doctest::Approx(6.0).epsilon(1e-3));
+  CHECK(value(f, "late_share_cell1") == doctest::Approx(0.75));
+  CHECK(value(f, "late_share_cell2") == doctest::Approx(0.25));
+  CHECK(value(f, "h_deposit_m") == doctest::Approx(0.1));
+  CHECK(std::isnan(value(f, "v_probe_mps")));  // no probe
+}
+
+TEST_CASE("resampling to a coarser load cell: window means on the grid from t = 0") {
+  const auto r = synthetic();
+  const auto c = design::resample_force(r.force, 0.004);
+  REQUIRE(c.t_s.size() == 500);
+  CHECK(c.t_s[0] == doctest::Approx(0.004));
+  // Samples 0.001…0.004 belong to the first window (0, 0.004]; 0.401…0.404 to window 100.
+  double m = 0.0;
+  for (int i = 0; i < 4; ++i) m += r.force.total_N[static_cast<std::size_t>(400 + i)];
+  CHECK(c.t_s[100] == doctest::Approx(0.404));
+  CHECK(c.total_N[100] == doctest::Approx(m / 4.0).epsilon(1e-9));
+  CHECK(c.cell_N[0][100] == doctest::Approx(0.75 * m / 4.0).epsilon(1e-9));
+  // A finer interval leaves the record as it is.
+  CHECK(design::resample_force(r.force, 0.0005).t_s.size() == 2000);
+}
+
+TEST_CASE("sensor noise from the quiet part of a record") {
+  const auto r = synthetic(0.0, 0.05, 7);
+  CHECK(design::sensor_noise_sd(r.force, 0.45) == doctest::Approx(0.05).epsilon(0.12));
+  CHECK(design::sensor_noise_sd(r.force, 0.005) == 0.0);  // fewer than 8 samples
+}
+
+TEST_CASE("Student's t threshold: the band from a few seeds is itself uncertain") {
+  // Two-sided 5 % (z = 1.96) with 10 degrees of freedom: t = 2.228 (any t table).
+  CHECK(design::student_t_threshold(1.959964, 10.0) == doctest::Approx(2.228).epsilon(1e-3));
+  CHECK(design::student_t_threshold(3.0, 1e6) == doctest::Approx(3.0).epsilon(1e-3));
+  const double t4 = design::student_t_threshold(3.0, 4.0);
+  CHECK(t4 > 6.0);
+  CHECK(t4 < 7.2);
+}
+
+TEST_CASE("comparing a recording with an ensemble: z in units of the combined scatter") {
+  design::FeatureStats st;
+  st.names = {"F_late_N", "h_deposit_m"};
+  st.units = {"N", "m"};
+  st.mean = {7.7, 0.17};
+  st.sd = {0.16, 0.002};
+  st.n = {101, 101};
+  const std::vector<design::Feature> obs{{"F_late_N", "N", 7.8}, {"h_deposit_m", "m", 0.11}};
+  const auto d = design::compare_features(obs, st, {0.01, 0.0});
+  REQUIRE(d.size() == 2);
+  const double s0 = std::sqrt(0.16 * 0.16 * (1.0 + 1.0 / 101.0) + 0.01 * 0.01);
+  CHECK(d[0].sigma == doctest::Approx(s0));
+  CHECK(d[0].z == doctest::Approx(0.1 / s0));
+  CHECK_FALSE(d[0].significant);
+  CHECK(d[1].z == doctest::Approx(-0.06 / (0.002 * std::sqrt(1.0 + 1.0 / 101.0))));
+  CHECK(d[1].significant);
+}
+
+TEST_CASE("RMSE floor, time shift, residual windows and the signature fit") {
+  std::vector<std::vector<double>> seeds;
+  for (unsigned k = 1; k <= 5; ++k) seeds.push_back(synthetic(0.0, 0.1, k).force.total_N);
+  // One seed against the mean of four others with independent noise σ: √(σ² + σ²/4).
+  CHECK(design::leave_one_out_rmse(seeds) == doctest::Approx(0.1 * std::sqrt(1.25)).epsilon(0.05));
+  const auto late = synthetic(0.012).force.total_N;
+  const auto mean = design::mean_series(seeds);
+  CHECK(design::best_time_shift_s(late, mean, 0.001, 0.1) == doctest::Approx(0.012));
+
+  // A recording 1 N lower after 1.5 s: only those windows leave the band, in the right direction.
+  auto rec = synthetic(0.0, 0.1, 99).force.total_N;
+  for (std::size_t i = 1500; i < rec.size(); ++i) rec[i] -= 1.0;
+  const auto t = synthetic().force.t_s;
+  const auto w = design::locate_windows(t, {{"total", rec, seeds}}, 0.1, 0.1, 2.0);
+  int flagged = 0;
+  for (const auto& x : w) {
+    if (x.significant) {
+      ++flagged;
+      CHECK(x.t_from_s >= 1.49);
+      CHECK(x.mean_residual_N < -0.8);
+    }
+  }
+  CHECK(flagged == 5);
+
+  // Δ = 2·S plus nothing: amplitude 2; clamped at the bound 1.5 it leaves a residual.
+  const std::vector<double> S{1.0, -2.0, 0.5};
+  const std::vector<double> D{2.0, -4.0, 1.0};
+  const auto f = design::fit_signature(D, S, 0.0, 10.0);
+  CHECK(f.amplitude == doctest::Approx(2.0));
+  CHECK(f.chi2 == doctest::Approx(0.0));
+  CHECK(f.chi2_none == doctest::Approx(21.0));
+  CHECK(f.aic == doctest::Approx(2.0));
+  const auto g = design::fit_signature(D, S, 0.0, 1.5);
+  CHECK(g.amplitude == 1.5);
+  CHECK(g.chi2 == doctest::Approx(0.25 * 5.25));
+}
