@@ -77,8 +77,11 @@ void write_report_and_say(const nlohmann::json& result, const std::filesystem::p
   } else if (kind == "design") {
     if (lambda) throw InputError("--lambda: a design result carries its own λ");
     r = reports::design_run_report(result, result_dir, command_line(), extras);
+  } else if (kind == "diagnosis") {
+    if (lambda) throw InputError("--lambda: a diagnosis is at the recording's scale");
+    r = reports::diagnosis_report(result, result_dir, command_line(), extras);
   } else {
-    throw InputError(fmt::format("result kind '{}': allowed: hand-check, simulation, upscale, design", kind));
+    throw InputError(fmt::format("result kind '{}': allowed: hand-check, simulation, upscale, design, diagnosis", kind));
   }
   int pages = 0;
   auto files = reports::write_report(pdf, r, &pages);

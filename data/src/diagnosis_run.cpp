@@ -325,6 +325,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   std::vector<std::pair<Scenario, std::uint64_t>> jobs;
   for (int k = 0; k < o.ensemble_seeds; ++k) jobs.push_back({sc, o.first_seed + static_cast<std::uint64_t>(k)});
   const RunSet ens = run.run(jobs);
+  // The recording's cells are the scenario's: their heights come from the runs.
+  if (rec_in.has_cells && !ens.records.empty()) rec.force.cell_height_m = ens.records.front().force.cell_height_m;
   const auto stats = design::feature_stats(ens.features);
   out.feature_names = stats.names;
   out.feature_units = stats.units;
@@ -513,7 +515,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (!std::isfinite(out.before[i].z) || !std::isfinite(means[i])) continue;
       const auto it = std::find(stats.names.begin(), stats.names.end(), out.before[i].name);
       const double sd = stats.sd[static_cast<std::size_t>(it - stats.names.begin())];
-      const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], out.before[i].sigma * out.before[i].sigma * 1e-6);
+      const double floor = design::resolution_floor(means[i]);
+      const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
       s += (rec_features[i].value - means[i]) * (rec_features[i].value - means[i]) / v;
     }
     const auto m = design::mean_series(p.totals);

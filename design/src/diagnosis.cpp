@@ -62,9 +62,12 @@ std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& 
   out.push_back({"decay_ratio", "1", s.F_peak_smoothed_N > 0.0 ? decay / s.F_peak_smoothed_N : nan});
   out.push_back({"F_second_peak_N", "N", max_over(f.t_s, smooth, tp + o.second_peak_gap_s, t_end - o.summary.late_window_s)});
   out.push_back({"F_late_N", "N", s.F_late_N});
-  for (std::size_t c = 0; c < s.F_late_cell_N.size(); ++c) {
-    out.push_back({fmt::format("late_share_cell{}", c + 1), "1", s.F_late_N != 0.0 ? s.F_late_cell_N[c] / s.F_late_N : nan});
-  }
+  // The load distribution as one number, the height of action of the late load ΣF_i·h_i/ΣF_i:
+  // the cells' shares are four correlated numbers that sum to one, and a top cell with 1 % of
+  // the load is mostly noise. Where each cell departs is located by the residual windows.
+  bool heights = s.F_late_cell_N.size() > 1;
+  for (double h : f.cell_height_m) heights = heights && h > 0.0;
+  out.push_back({"z_action_late_m", "m", heights && s.F_late_N > 0.0 ? s.M_base_late_Nm / s.F_late_N : nan});
   out.push_back({"h_deposit_m", "m", opt(s.h_deposit_m)});
   out.push_back({"m_retained_kg", "kg", opt(s.m_retained_kg)});
   out.push_back({"v_probe_mps", "m/s", opt(s.v_probe_mps)});
@@ -99,6 +102,8 @@ ForceRecord resample_force(const ForceRecord& f, double interval_s) {
   for (std::size_t c = 0; c < f.cell_N.size(); ++c) group(f.cell_N[c], out.cell_N[c], false);
   return out;
 }
+
+double resolution_floor(double value) { return 1e-4 * std::abs(value) + 1e-12; }
 
 double sensor_noise_sd(const ForceRecord& rec, double t_before_s) {
   std::vector<double> before;
@@ -161,7 +166,10 @@ std::vector<double> sensor_sigma(const std::vector<Feature>& obs, const ForceRec
     else if (f.name == "F_peak_20ms_N" || f.name == "F_second_peak_N") s = noise / std::sqrt(w);
     else if (f.name == "F_late_N") s = noise / std::sqrt(n_late);
     else if (f.name == "decay_ratio") s = noise / std::sqrt(n_decay) / std::max(value("F_peak_20ms_N"), 1e-300);
-    else if (f.name.rfind("late_share_cell", 0) == 0) s = noise / std::sqrt(n_late) / std::max(std::abs(value("F_late_N")), 1e-300);
+    else if (f.name == "z_action_late_m") {
+      const double h = rec.cell_height_m.empty() ? 0.0 : *std::max_element(rec.cell_height_m.begin(), rec.cell_height_m.end());
+      s = h * noise / std::sqrt(n_late) / std::max(std::abs(value("F_late_N")), 1e-300);
+    }
     else if (f.name == "t_arrival_s" || f.name == "t_rise_s") s = std::isfinite(slope) && slope > 0.0 ? noise / slope : 0.0;
     out.push_back(s);
   }
@@ -233,8 +241,7 @@ std::vector<FeatureDeviation> compare_features(const std::vector<Feature>& obs, 
       continue;
     }
     const double s2 = sd * sd * (1.0 + 1.0 / n) + (i < sensor.size() ? sensor[i] * sensor[i] : 0.0);
-    // A feature every seed gives identically (all mass retained) still has round-off scatter.
-    d.sigma = std::max(std::sqrt(s2), 1e-6 * std::abs(d.predicted) + 1e-12);
+    d.sigma = std::max(std::sqrt(s2), resolution_floor(d.predicted));
     d.z = (d.observed - d.predicted) / d.sigma;
     d.significant = std::abs(d.z) >= student_t_threshold(threshold, n - 1.0);
     out.push_back(d);

@@ -800,6 +800,101 @@ ReportOutput design_run_report(const json& j, const std::filesystem::path& resul
   return out;
 }
 
+ReportOutput diagnosis_report(const json& j, const std::filesystem::path& result_dir, const std::string& report_command,
+                              const ReportExtras& extras) {
+  if (j.value("kind", std::string()) != "diagnosis") throw InputError("not a diagnosis result (kind != diagnosis)");
+  ReportOutput out;
+  Document& d = out.doc;
+  const std::string name = j["scenario"].value("name", std::string("?"));
+  const auto g = [](const json& o, const char* k) { return o.contains(k) && o[k].is_number() ? o[k].get<double>() : std::nan(""); };
+  d.title = "Mismatch diagnosis — " + j.value("verdict", std::string("?"));
+  d.title_block = title_block(j, name, "as in the scenario", std::nullopt, extras);
+  d.title_block.push_back({"Recording", j["recording"].value("force_csv", std::string())});
+  d.title_block.push_back({"Report command", report_command});
+  d.footer = fmt::format("Rampart {} — {} — diagnosis", j.value("rampart_version", std::string("?")), name);
+
+  d.blocks.push_back(heading("1 Verdict"));
+  d.blocks.push_back(paragraph(j.value("summary", std::string())));
+  Table rt;
+  rt.header = {"quantity", "value"};
+  rt.column_weights = {3, 2};
+  const auto row = [&](const char* label, double v, const char* unit) {
+    rt.rows.push_back({label, std::isfinite(v) ? num(v) + " " + unit : "—"});
+  };
+  row("RMSE of F_total before", g(j, "rmse_before_N"), "N");
+  row("RMSE after the fit", g(j, "rmse_after_N"), "N");
+  row("floor (one seed vs the others, with the sensor noise)", g(j, "rmse_floor_N"), "N");
+  row("share of the misfit above the floor removed", g(j, "improvement"), "");
+  row("recording's sensor noise σ", g(j, "noise_sd_N"), "N");
+  row("time shift (recording later when positive)", g(j, "time_shift_s"), "s");
+  row("scenario runs", g(j, "runs"), "");
+  d.blocks.push_back(table_block(rt));
+
+  const auto table = data::CsvTable::read((result_dir / "diagnosis-force.csv").string());
+  const auto t = table.numeric_column(table.column("t_s"));
+  Plot fp;
+  fp.title = "Barrier force: recording, simulation before and after the fit";
+  fp.x_label = "time after the gate opens t (s)";
+  fp.y_label = "total force F (N)";
+  fp.series.push_back({"recording", t, table.numeric_column(table.column("F_recording_N")), 0x000000, PlotSeries::Style::line, 0.8});
+  fp.series.push_back({"ensemble mean before", t, table.numeric_column(table.column("F_before_mean_N")), red, PlotSeries::Style::line, 1.2});
+  if (auto c = table.find_column("F_after_mean_N")) {
+    fp.series.push_back({"ensemble mean after", t, table.numeric_column(*c), blue, PlotSeries::Style::line, 1.2});
+  }
+  d.blocks.push_back(plot_block(fp, 85));
+  out.csv_files.push_back({"force", ""});
+  out.force_csv_source = result_dir / "diagnosis-force.csv";
+
+  d.blocks.push_back(heading("2 Where the recording departs"));
+  Table ft;
+  ft.header = {"feature", "unit", "recording", "simulated", "σ", "z", "after", "z after"};
+  ft.column_weights = {2.2, 0.7, 1.2, 1.2, 1.0, 0.8, 1.2, 0.8};
+  const auto& feats = j["mismatch"]["features"];
+  const auto& after = j["after"];
+  for (std::size_t i = 0; i < feats.size(); ++i) {
+    const auto& f = feats[i];
+    const bool a = i < after.size();
+    ft.rows.push_back({f.value("feature", std::string()) + (f.value("significant", false) ? " *" : ""), f.value("unit", std::string()),
+                       num(g(f, "observed")), num(g(f, "simulated")), num(g(f, "sigma")), num(g(f, "z")), a ? num(g(after[i], "simulated")) : "",
+                       a ? num(g(after[i], "z")) : ""});
+    out.csv_rows.push_back({"features", f.value("feature", std::string()), f.value("unit", std::string()), g(f, "observed"), g(f, "simulated")});
+  }
+  d.blocks.push_back(table_block(ft, "* beyond the band (Student's t of the ensemble size for 3σ); CSV: model = recording, prototype column = simulated"));
+  std::vector<std::string> w;
+  for (const auto& x : j["mismatch"]["windows"]) {
+    w.push_back(fmt::format("{} {:.2f}–{:.2f} s: recording {} by {} N (RMS {} N against a band of {} N)", x.value("channel", std::string()),
+                            g(x, "t_from_s"), g(x, "t_to_s"), g(x, "mean_residual_N") > 0 ? "higher" : "lower",
+                            num(std::abs(g(x, "mean_residual_N"))), num(g(x, "rms_residual_N")), num(g(x, "rms_band_N"))));
+  }
+  if (!w.empty()) d.blocks.push_back(bullets(w));
+
+  d.blocks.push_back(heading("3 Candidates"));
+  Table ct;
+  ct.header = {"rank", "mechanism", "parameter", "scenario", "probe", "estimate", "Δχ²", "AIC"};
+  ct.column_weights = {0.6, 2.2, 2.0, 1.0, 1.0, 1.1, 1.0, 1.0};
+  for (const auto& c : j["candidates"]) {
+    ct.rows.push_back({std::to_string(c.value("rank", 0)), c.value("mechanism", std::string()), c.value("parameter", std::string()),
+                       num(g(c, "nominal")), num(g(c, "probe")), num(g(c, "estimate")), num(g(c, "delta_chi2")), num(g(c, "aic"))});
+  }
+  d.blocks.push_back(table_block(ct, "Signatures learnt on this scenario with seeds paired with the ensemble's; Δχ² against doing nothing"));
+  if (j["selected"].is_object()) {
+    Table st;
+    st.header = {"evaluated value", "χ² (features and windows)", "RMSE (N)", "seeds"};
+    for (const auto& e : j["selected"]["evaluations"]) {
+      st.rows.push_back({num(g(e, "value")), num(g(e, "chi2")), num(g(e, "rmse_N")), std::to_string(e.value("seeds", 0))});
+    }
+    d.blocks.push_back(table_block(st, "The fit of " + j["selected"].value("mechanism", std::string())));
+  }
+  if (!j["warnings"].empty() || !j["notes"].empty()) {
+    std::vector<std::string> nts;
+    for (const auto& x : j["warnings"]) nts.push_back("warning: " + x.get<std::string>());
+    for (const auto& x : j["notes"]) nts.push_back(x.get<std::string>());
+    d.blocks.push_back(heading("Notes"));
+    d.blocks.push_back(bullets(nts));
+  }
+  return out;
+}
+
 std::string results_csv(const std::vector<CsvRow>& rows) {
   bool proto = false;
   for (const auto& r : rows) proto = proto || r.prototype.has_value();

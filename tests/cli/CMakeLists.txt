@@ -166,3 +166,6 @@ rampart_cli_test(diagnose-no-unit 2 "recording-no-unit.csv:1:5: column 'F_total'
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-no-unit.csv)
 rampart_cli_test(diagnose-cell-count 2 "recording-3-cells.csv: 3 load-cell columns, but the scenario's barrier has 2 load cells"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-3-cells.csv)
+rampart_cli_test(report-diagnosis 0 "report written: diag-report.pdf \\([0-9]+ pages\\).*diag-report-force.csv" PRESENT diag-report.pdf
+  ARGS report diag-rolling/diagnosis.json --out diag-report.pdf)
+set_tests_properties(cli:report-diagnosis PROPERTIES DEPENDS cli:diagnose-concealed-rolling)

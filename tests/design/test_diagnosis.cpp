@@ -55,8 +55,8 @@ TEST_CASE("features of a record: arrival, rise, peaks, decay, late force and the
   const double decay = 6.0 + 4.0 * 0.1 / 0.2 * (std::exp(-1.0) - std::exp(-3.0));
   CHECK(value(f, "decay_ratio") == doctest::Approx(decay / value(f, "F_peak_20ms_N")).epsilon(0.01));
   CHECK(value(f, "F_late_N") == doctest::Approx(6.0).epsilon(1e-3));
-  CHECK(value(f, "late_share_cell1") == doctest::Approx(0.75));
-  CHECK(value(f, "late_share_cell2") == doctest::Approx(0.25));
+  // 3/4 of the load at 0.025 m, 1/4 at 0.075 m.
+  CHECK(value(f, "z_action_late_m") == doctest::Approx(0.75 * 0.025 + 0.25 * 0.075));
   CHECK(value(f, "h_deposit_m") == doctest::Approx(0.1));
   CHECK(std::isnan(value(f, "v_probe_mps")));  // no probe
 }

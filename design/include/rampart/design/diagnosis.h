@@ -26,7 +26,8 @@ struct FeatureOptions {
 };
 
 // arrival, rise time, 1-sample and 20 ms peaks and the peak time, post-peak decay, second peak,
-// late force, late share of each cell, deposit height, retained mass, probe v and h_f.
+// late force, height of action of the late load (needs the cells' heights), deposit height,
+// retained mass, probe v and h_f.
 std::vector<Feature> extract_features(const RunRecord& record, const FeatureOptions& options = {});
 
 // The force record as means over windows of interval_s from t = 0 (a load cell of that rate),
@@ -64,6 +65,10 @@ std::vector<double> sensor_sigma(const std::vector<Feature>& observed, const For
 double student_t_threshold(double z_normal, double dof);
 
 // significant: |z| ≥ student_t_threshold(z_threshold, n − 1) of the feature's seed count n.
+// The smallest σ a comparison uses: 0.01 % of the value. A feature every seed gives alike (all
+// the mass retained) is still only as exact as the recording prints it.
+double resolution_floor(double value);
+
 std::vector<FeatureDeviation> compare_features(const std::vector<Feature>& observed, const FeatureStats& ensemble,
                                                const std::vector<double>& sensor_sigma, double z_threshold = 3.0);
 

@@ -47,6 +47,9 @@ ReportOutput upscale_report(const nlohmann::json& result, const std::filesystem:
 // A design run's design.json; result_dir holds its design-force.csv.
 ReportOutput design_run_report(const nlohmann::json& result, const std::filesystem::path& result_dir,
                                const std::string& report_command, const ReportExtras& extras = {});
+// A diagnosis.json; result_dir holds its diagnosis-force.csv.
+ReportOutput diagnosis_report(const nlohmann::json& result, const std::filesystem::path& result_dir,
+                              const std::string& report_command, const ReportExtras& extras = {});
 // Each plot of the document as <stem>-plot-<k>.png beside the PDF; returns the paths.
 std::vector<std::filesystem::path> write_report_pngs(const std::filesystem::path& pdf, const ReportOutput& report);
 
