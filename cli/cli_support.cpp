@@ -1,6 +1,10 @@
 #include "cli_support.h"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <csignal>
+#include <thread>
 
 #include <cstdio>
 
@@ -12,6 +16,22 @@ namespace {
 std::atomic<bool> interrupted{false};
 extern "C" void on_sigint(int) { interrupted.store(true); }
 }  // namespace
+
+int cores_to_use(int threads) {
+  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+ProgressLine::ProgressLine(bool quiet) : on_(!quiet && isatty(fileno(stderr))) {}
+std::function<void(const std::string&)> ProgressLine::callback() const {
+  if (!on_) return {};
+  return [](const std::string& line) {
+    std::fprintf(stderr, "\r%s   ", line.c_str());
+    std::fflush(stderr);
+  };
+}
+void ProgressLine::finish() const {
+  if (on_) std::fprintf(stderr, "\n");
+}
 
 StopOnInterrupt::StopOnInterrupt() {
   interrupted.store(false);

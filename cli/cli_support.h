@@ -2,6 +2,7 @@
 // What every subcommand shares: the exact command line, exit codes, and writing a result
 // (stdout or an atomically written file).
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -26,6 +27,19 @@ class StopOnInterrupt {
   StopOnInterrupt(const StopOnInterrupt&) = delete;
   StopOnInterrupt& operator=(const StopOnInterrupt&) = delete;
   const std::atomic<bool>* flag() const;
+};
+
+// --threads N of the commands that run several jobs: N, or all cores for 0.
+int cores_to_use(int threads_option);
+
+// One progress line on a terminal (rewritten in place), nothing when quiet or not a terminal.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool quiet);
+  std::function<void(const std::string&)> callback() const;  // empty when silent
+  void finish() const;                                       // ends the line
+ private:
+  bool on_ = false;
 };
 
 // An option whose value is kept in a std::optional (CLI11 2.1 has no optional support by default).

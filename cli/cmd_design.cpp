@@ -8,6 +8,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <rampart/data/checks.h>
 #include <rampart/data/design_case.h>
 #include <rampart/data/design_run.h>
 #include <rampart/data/job_runner.h>
@@ -84,10 +85,7 @@ int run_design(const DesignOptions& o) {
     }
   }
   if (o.seeds) {
-    if (*o.seeds < 1 || *o.seeds > 100 || std::floor(*o.seeds) != *o.seeds) {
-      throw InputError(fmt::format("--seeds {}: allowed: a whole number 1..100", *o.seeds));
-    }
-    c.seeds = static_cast<int>(*o.seeds);
+    c.seeds = static_cast<int>(data::check_whole(*o.seeds, 1, 100, "--seeds"));
   }
   if (o.budget) data::set_particle_budget(c, *o.budget, "--budget");
   if (o.stiffness_rule) {
@@ -95,7 +93,7 @@ int run_design(const DesignOptions& o) {
     else if (*o.stiffness_rule == "measured") c.stiffness_rule = data::StiffnessRule::measured;
     else throw InputError(fmt::format("--stiffness-rule {}: allowed: cauchy, measured", *o.stiffness_rule));
   }
-  const int cores = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = cores_to_use(o.threads);
   data::LocalJobRunner runner(cores);
 
   if (o.dry_run) {
@@ -113,20 +111,15 @@ int run_design(const DesignOptions& o) {
   }
 
   const std::filesystem::path dir = o.out ? std::filesystem::path(*o.out) : std::filesystem::path(c.name + "-design");
-  const bool tty = !o.quiet && isatty(fileno(stderr));
   data::DesignRunOptions opts;
   opts.cores = cores;
   opts.route_check = o.check_routes;
   StopOnInterrupt interrupt;
   opts.stop = interrupt.flag();
-  if (tty) {
-    opts.progress = [](const std::string& line) {
-      std::fprintf(stderr, "\r%s   ", line.c_str());
-      std::fflush(stderr);
-    };
-  }
+  ProgressLine progress(o.quiet);
+  opts.progress = progress.callback();
   data::DesignRun r = data::run_design(c, runner, opts);
-  if (tty) std::fprintf(stderr, "\n");
+  progress.finish();
   if (!lambda_note.empty()) r.notes.insert(r.notes.begin(), "--lambda auto: " + lambda_note);
 
   reports::Provenance prov{command_line(), c.name, c.origin, reports::fnv1a64_hex(c.text)};

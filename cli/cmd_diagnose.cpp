@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <rampart/data/checks.h>
 #include <rampart/data/diagnosis_run.h>
 #include <rampart/data/job_runner.h>
 #include <rampart/data/recording.h>
@@ -53,34 +54,24 @@ int run_diagnose(const DiagnoseOptions& o) {
   data::DiagnosisOptions opts;
   opts.quick = o.quick;
   if (o.seeds) {
-    if (*o.seeds < 2 || *o.seeds > 50 || std::floor(*o.seeds) != *o.seeds) {
-      throw InputError(fmt::format("--seeds {}: allowed: a whole number 2..50 (5 or more for a band worth the name)", *o.seeds));
-    }
-    opts.ensemble_seeds = opts.verify_seeds = static_cast<int>(*o.seeds);
+    opts.ensemble_seeds = opts.verify_seeds =
+        static_cast<int>(data::check_whole(*o.seeds, 2, 50, "--seeds", " (5 or more for a band worth the name)"));
   }
   if (o.budget_runs) {
-    if (*o.budget_runs < 1 || std::floor(*o.budget_runs) != *o.budget_runs) {
-      throw InputError(fmt::format("--budget-runs {}: allowed: a whole number >= 1", *o.budget_runs));
-    }
-    opts.budget_runs = static_cast<int>(*o.budget_runs);
+    opts.budget_runs = static_cast<int>(data::check_whole(*o.budget_runs, 1, std::nullopt, "--budget-runs"));
   }
   if (o.mechanisms) {
     std::stringstream ss(*o.mechanisms);
     for (std::string m; std::getline(ss, m, ',');) opts.mechanisms.push_back(m);
   }
-  const int cores = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = cores_to_use(o.threads);
   data::LocalJobRunner runner(cores);
-  const bool tty = !o.quiet && isatty(fileno(stderr));
   StopOnInterrupt interrupt;
   opts.stop = interrupt.flag();
-  if (tty) {
-    opts.progress = [](const std::string& line) {
-      std::fprintf(stderr, "\r%s   ", line.c_str());
-      std::fflush(stderr);
-    };
-  }
+  ProgressLine progress(o.quiet);
+  opts.progress = progress.callback();
   const auto r = data::run_diagnosis(sc, rec, runner, opts);
-  if (tty) std::fprintf(stderr, "\n");
+  progress.finish();
   const std::filesystem::path dir =
       o.out ? std::filesystem::path(*o.out) : std::filesystem::path(std::filesystem::path(o.recording).stem().string() + "-diagnosis");
   reports::Provenance prov{command_line(), sc.name, sc.origin, reports::fnv1a64_hex(sc.text)};

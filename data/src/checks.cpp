@@ -21,6 +21,16 @@ double check_non_negative(double value, std::string_view where, std::string_view
   return value;
 }
 
+long long check_whole(double value, long long lo, std::optional<long long> hi, std::string_view where, std::string_view hint) {
+  const bool ok = std::isfinite(value) && std::floor(value) == value && value >= static_cast<double>(lo) &&
+                  (!hi || value <= static_cast<double>(*hi));
+  if (!ok) {
+    throw InputError(fmt::format("{} {}: allowed: a whole number {}{}", where, format_value(value),
+                                 hi ? fmt::format("{}..{}", lo, *hi) : fmt::format(">= {}", lo), hint));
+  }
+  return static_cast<long long>(value);
+}
+
 double check_in_range(double value, double lo, double hi, std::string_view where, std::string_view unit,
                       bool hi_inclusive) {
   const bool ok = value >= lo && (hi_inclusive ? value <= hi : value < hi) && std::isfinite(value);

@@ -31,10 +31,7 @@ constexpr double min_grains_over_barrier = 4.0;
 double sphere_volume(double d) { return pi / 6.0 * d * d * d; }
 
 void check_budget(DesignCase& c, double budget, const std::string& where) {
-  if (budget < 1 || std::floor(budget) != budget) {
-    throw InputError(fmt::format("{} {}: allowed: a whole number >= 1", where, budget));
-  }
-  c.particle_budget = static_cast<std::size_t>(budget);
+  c.particle_budget = static_cast<std::size_t>(check_whole(budget, 1, std::nullopt, where));
   c.particle_budget_where = where;
 }
 
@@ -108,8 +105,7 @@ DesignCase parse_design_case(std::string_view text, std::string origin) {
     c.barrier_height_m = b.required_positive("height_m", "barrier height", "m");
     c.barrier_width_m = b.required_positive("width_m", "barrier width", "m");
     if (auto n = b.number("load_cells")) {
-      if (*n < 1 || *n > 64 || std::floor(*n) != *n) throw InputError(fmt::format("{} {}: allowed: a whole number 1..64", b.at("load_cells"), *n));
-      c.load_cells = static_cast<int>(*n);
+      c.load_cells = static_cast<int>(check_whole(*n, 1, 64, b.at("load_cells")));
     }
     if (c.barrier_height_m > c.channel_depth_m) {
       throw InputError(fmt::format("{} {}: the barrier is taller than the channel is deep (site.channel_depth_m = {} m); "
@@ -142,12 +138,10 @@ DesignCase parse_design_case(std::string_view text, std::string origin) {
     c.stiffness_rule = m.choice("stiffness_rule", {"cauchy", "measured"}, "cauchy") == "cauchy" ? StiffnessRule::cauchy
                                                                                               : StiffnessRule::measured;
     if (auto n = m.number("seeds")) {
-      if (*n < 1 || *n > 100 || std::floor(*n) != *n) throw InputError(fmt::format("{} {}: allowed: a whole number 1..100", m.at("seeds"), *n));
-      c.seeds = static_cast<int>(*n);
+      c.seeds = static_cast<int>(check_whole(*n, 1, 100, m.at("seeds")));
     }
     if (auto s = m.number("first_seed")) {
-      if (*s < 1 || std::floor(*s) != *s) throw InputError(fmt::format("{} {}: allowed: a whole number >= 1", m.at("first_seed"), *s));
-      c.first_seed = static_cast<std::uint64_t>(*s);
+      c.first_seed = static_cast<std::uint64_t>(check_whole(*s, 1, std::nullopt, m.at("first_seed")));
     }
     c.duration_s = m.required_positive("duration_s", "prototype time simulated after the gate opens", "s");
     c.probe_upstream_m = m.positive("probe_upstream_m", 0.075 * c.runout_m, "m");

@@ -228,9 +228,7 @@ Scenario parse_scenario(std::string_view text, std::string origin, const std::fi
       if (s.slope_deg == std::nullopt) throw InputError(fmt::format("{}: an obstacle needs a single-slope flume (gravity.slope_deg)", b.at("kind")));
     }
     if (auto n = b.number("load_cells")) {
-      if (*n < 1 || *n > 64 || std::floor(*n) != *n) {
-        throw InputError(fmt::format("{} {}: allowed: a whole number 1..64", b.at("load_cells"), *n));
-      }
+      check_whole(*n, 1, 64, b.at("load_cells"));
       if (s.barrier.kind == ScenarioBarrier::Kind::obstacle && *n != 1) {
         throw InputError(fmt::format("{} {}: an obstacle records one total force; allowed: 1", b.at("load_cells"), *n));
       }
@@ -288,8 +286,7 @@ Scenario parse_scenario(std::string_view text, std::string origin, const std::fi
       if (s.shape != "sphere") throw InputError(fmt::format("{}: a packing file holds spheres; shape must be sphere", m.at("shape")));
     } else {
       if (auto c = m.number("count")) {
-        if (*c < 1 || std::floor(*c) != *c) throw InputError(fmt::format("{} {}: allowed: a whole number >= 1", m.at("count"), *c));
-        s.count = static_cast<std::size_t>(*c);
+        s.count = static_cast<std::size_t>(check_whole(*c, 1, std::nullopt, m.at("count")));
       }
       if (auto kg = m.number("mass_kg")) s.mass_kg = check_positive(*kg, m.at("mass_kg"), "kg");
       if (s.count.has_value() == s.mass_kg.has_value()) {
