@@ -62,12 +62,36 @@ DesignCase parse_design_case(std::string_view text, std::string origin) {
   c.source = top.string("source").value_or("");
   {
     TableReader s = top.required_sub("site");
-    c.slope_deg = check_in_range(s.required_number("slope_deg", "slope inclination"), 0.0, 80.0, s.at("slope_deg"), "deg");
+    for (auto& t : s.tables("stretch")) {
+      FlumeStretch fs;
+      fs.length_m = t.required_positive("length_m", "stretch length along its base", "m");
+      fs.slope_deg = check_in_range(t.required_number("slope_deg", "stretch inclination"), 0.0, 80.0, t.at("slope_deg"), "deg");
+      t.finish();
+      c.stretches.push_back(fs);
+    }
+    if (c.stretches.empty() == !s.has("slope_deg")) {
+      throw InputError(fmt::format("{}: give either slope_deg (one slope) or [[site.stretch]] tables (several), not {}", s.here(),
+                                   c.stretches.empty() ? "neither" : "both"));
+    }
+    if (c.stretches.empty()) c.slope_deg = check_in_range(*s.number("slope_deg"), 0.0, 80.0, s.at("slope_deg"), "deg");
     c.channel_width_m = s.required_positive("channel_width_m", "channel width", "m");
     c.channel_depth_m = s.required_positive("channel_depth_m", "channel (side-wall) depth", "m");
     c.release_length_m = s.required_positive("release_length_m", "release reservoir length behind the gate", "m");
     c.runout_m = s.required_positive("runout_m", "distance from the gate to the barrier face", "m");
     c.g_mps2 = s.positive("g_mps2", 9.81, "m/s^2");
+    if (!c.stretches.empty()) {
+      // The stretches must reach the barrier; its slope is the one the analytical models use.
+      double along = 0.0;
+      const double barrier_at = c.release_length_m + c.runout_m;
+      for (const auto& st : c.stretches) {
+        if (along <= barrier_at) c.slope_deg = st.slope_deg;
+        along += st.length_m;
+      }
+      if (along < barrier_at) {
+        throw InputError(fmt::format("{}: the stretches are {} m long; allowed: at least release_length_m + runout_m = {} m (to the barrier)",
+                                     s.here(), along, barrier_at));
+      }
+    }
     const auto mass = s.number("release_mass_kg");
     const auto volume = s.number("release_volume_m3");
     if (mass.has_value() == volume.has_value()) {
@@ -154,6 +178,16 @@ DesignCase parse_design_case(std::string_view text, std::string origin) {
     c.quick = m.flag("quick").value_or(false);
     c.quick_note = m.string("quick_note").value_or(c.quick ? "coarse particle budget" : "");
     m.finish();
+  }
+  {
+    TableReader r = top.sub("reference");
+    c.reference_source = r.string("source").value_or("");
+    const std::pair<const char*, const char*> keys[] = {
+        {"F_peak_N", "N"}, {"F_stat_N", "N"}, {"v_mps", "m/s"}, {"h_flow_m", "m"}, {"h_deposit_m", "m"}};
+    for (const auto& [k, unit] : keys) {
+      if (auto v = r.number(k)) c.reference.push_back({k, unit, check_positive(*v, r.at(k), unit)});
+    }
+    r.finish();
   }
   {
     TableReader d = top.sub("design");
@@ -308,9 +342,25 @@ ModelScale model_scenario(const DesignCase& c) {
   t += fmt::format("\n[run]\nseed = {}\nduration_s = {:.9g}\nsettle_max_time_s = {:.9g}\nsettle_check_interval_s = {:.9g}\n"
                    "settle_kinetic_energy_J = {:.9g}\n",
                    c.first_seed, dur, 30.0 * t_ref, 0.1 * t_ref, settle_ke);
-  t += fmt::format("\n[gravity]\ng_mps2 = {:.9g}\nslope_deg = {:.9g}\n", c.g_mps2, c.slope_deg);
+  if (c.stretches.empty()) {
+    t += fmt::format("\n[gravity]\ng_mps2 = {:.9g}\nslope_deg = {:.9g}\n", c.g_mps2, c.slope_deg);
+  } else {
+    t += fmt::format("\n[gravity]\ng_mps2 = {:.9g}\n", c.g_mps2);
+  }
   t += fmt::format("\n[flume]\nwidth_m = {:.9g}\nlength_m = {:.9g}\ndomain_height_m = {:.9g}\nsides = \"{}\"\n", m.modelled_width_m,
                    length, domain_h, periodic ? "periodic" : "walls");
+  // Stretches ÷ λ; the one under the barrier is cut or extended to end at the outflow.
+  double along = 0.0;
+  for (const auto& st : c.stretches) {
+    const double l = st.length_m / L;
+    const bool last = along + l >= length - 1e-12;
+    t += fmt::format("[[flume.stretch]]\nlength_m = {:.9g}\nslope_deg = {:.9g}\n", last ? length - along : l, st.slope_deg);
+    along += l;
+    if (last) break;
+  }
+  if (!c.stretches.empty() && along < length - 1e-12) {
+    t += fmt::format("[[flume.stretch]]\nlength_m = {:.9g}\nslope_deg = {:.9g}\n", length - along, c.stretches.back().slope_deg);
+  }
   t += fmt::format("\n[reservoir]\ngate_x_m = {:.9g}\nfill_height_m = {:.9g}\nfill_margin_m = {:.9g}\n", gate_x, fill_h,
                    0.5 * m.d_model_m);
   t += fmt::format("\n[barrier]\nkind = \"wall\"\nx_m = {:.9g}\nheight_m = {:.9g}\nload_cells = {}\n", barrier_x, barrier_h,

@@ -262,6 +262,11 @@ DesignRun run_design(const DesignCase& c, JobRunner& runner, const DesignRunOpti
                                        "et al. 2020 report velocity and run-out effects up to 35 % in lab slides); the DEM has no air",
                                        Lm.reynolds_regime, Lm.grain_reynolds, P.reynolds_regime, P.grain_reynolds));
   }
+  for (const auto& ref : c.reference) {
+    const Band* b = ref.key == "F_peak_N" ? &out.F_peak_N : ref.key == "F_stat_N" ? &out.F_stat_N : ref.key == "v_mps" ? &out.v_mps
+                    : ref.key == "h_flow_m" ? &out.h_flow_m : &out.h_deposit_m;
+    out.reference.push_back({ref.key, ref.unit, ref.value, *b, b->seeds.empty() ? std::nan("") : (b->mean - ref.value) / ref.value});
+  }
   for (const auto& w : out.model.warnings) out.warnings.push_back(w);
   for (const auto& nt : out.model.notes) out.notes.push_back(nt);
   if (out.partial) out.warnings.push_back("interrupted: the seeds stopped before the case's duration; results are partial");

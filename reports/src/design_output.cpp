@@ -145,6 +145,14 @@ ordered_json design_json(const data::DesignRun& r, const Provenance& prov) {
                       "Froude scaling with the grains scaled geometrically keeps Fr, h_f/d and the Savage number by "
                       "construction; coarse-graining changes h_f/d and N_Sav; the Cauchy number is kept only with the "
                       "cauchy stiffness rule; the grain Reynolds number is never kept (Iverson 1997, 2015)"}};
+  j["reference"] = {{"source", r.design_case.reference_source}, {"rows", ordered_json::array()}};
+  for (const auto& ref : r.reference) {
+    j["reference"]["rows"].push_back({{"key", ref.key},
+                                      {"unit", ref.unit},
+                                      {"reference", ref.reference},
+                                      {"dem", band_json(ref.dem)},
+                                      {"deviation", json_number(ref.deviation)}});
+  }
   if (r.route_check) {
     const auto& rc = *r.route_check;
     j["route_check"] = {{"F_peak_direct_prototype_N", band_json(rc.F_peak_direct_N)},

@@ -710,6 +710,18 @@ ReportOutput design_run_report(const json& j, const std::filesystem::path& resul
   }
   d.blocks.push_back(table_block(dt, fmt::format("Fr = {} in the model and the prototype (v/√(g·h_f) at the probe)", num(g(j, "Fr_model")))));
 
+  if (j.contains("reference") && !j["reference"]["rows"].empty()) {
+    Table rf;
+    rf.header = {"quantity", "unit", "reference", "DEM seed mean (min … max)", "deviation"};
+    rf.column_weights = {1.4, 0.7, 1.3, 3.0, 1.0};
+    for (const auto& x : j["reference"]["rows"]) {
+      rf.rows.push_back({x.value("key", std::string()), x.value("unit", std::string()), num(g(x, "reference")), bt(x["dem"]),
+                         std::isfinite(g(x, "deviation")) ? fmt::format("{:+.1f} %", 100.0 * g(x, "deviation")) : "—"});
+      out.csv_rows.push_back({"reference", x.value("key", std::string()), x.value("unit", std::string()), g(x, "reference"), g(x["dem"], "mean")});
+    }
+    d.blocks.push_back(table_block(rf, "Against the case's reference values: " + j["reference"].value("source", std::string())));
+  }
+
   // Prototype force–time with the seed band.
   const auto table = data::CsvTable::read((result_dir / "design-force.csv").string());
   const auto t = table.numeric_column(table.column("t_s"));

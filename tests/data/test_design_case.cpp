@@ -55,6 +55,12 @@ TEST_CASE("the embedded default design case is the Innsbruck test upscaled by 40
   // E* = k_n/d: the lab's 1e5 N/m for 2 mm spheres, Cauchy-similar at the prototype (× 40).
   CHECK(c.contact_modulus_Pa() == doctest::Approx(2.0e9));
   CHECK(data::example_design_case_text().find("rampart design --example") != std::string_view::npos);
+  // Table 10's upscaled measurements, for the report's comparison.
+  REQUIRE(c.reference.size() == 5);
+  CHECK(c.reference[0].key == "F_peak_N");
+  CHECK(c.reference[0].value == doctest::Approx(16.0e6));
+  CHECK(c.reference[4].key == "h_deposit_m");
+  CHECK(c.reference[4].value == doctest::Approx(5.86));
 }
 
 TEST_CASE("the model at 1:λ divides the geometry by λ, keeps the mass of the modelled width and coarse-grains to the budget") {
@@ -219,4 +225,36 @@ TEST_CASE("two routes, one answer: the model at 1:10 upscaled and the prototype 
   CHECK(r.design_load_N == doctest::Approx(1.2 * std::max(F_dem, F_an)));
   CHECK(r.t_s.size() == r.F_mean_N.size());
   CHECK(r.F_seed_N.size() == 2);
+}
+
+TEST_CASE("a site of several stretches: the model's stretches are the site's ÷ λ and the barrier's slope is the last one") {
+  // The stretch tables go last in [site]: keys after them would belong to the stretch.
+  const std::string t = tiny_design_text();
+  const std::string stretched = [&] {
+    std::string u = t;
+    u.replace(u.find("slope_deg = 35.0\n"), std::string("slope_deg = 35.0\n").size(), "");
+    const auto m = u.find("[material]");
+    return u.substr(0, m) + "[[site.stretch]]\nlength_m = 6.0\nslope_deg = 40.0\n[[site.stretch]]\nlength_m = 10.0\nslope_deg = 20.0\n\n" +
+           u.substr(m);
+  }();
+  const auto s = data::parse_design_case(stretched, "stretch.toml");
+  REQUIRE(s.stretches.size() == 2);
+  CHECK(s.slope_deg == 20.0);  // the barrier is 3 + 8 = 11 m down, on the second stretch
+  const auto m = data::model_scenario(s);
+  REQUIRE(m.scenario.stretches.size() == 2);
+  CHECK(m.scenario.stretches[0].length_m == doctest::Approx(0.6));
+  CHECK(m.scenario.stretches[0].slope_deg == 40.0);
+  CHECK(m.scenario.stretches[1].slope_deg == 20.0);
+  // The second stretch ends at the model's outflow, just past the barrier.
+  CHECK(m.scenario.stretches[0].length_m + m.scenario.stretches[1].length_m == doctest::Approx(m.scenario.length_m));
+  CHECK_FALSE(m.scenario.slope_deg.has_value());
+  // Too short to reach the barrier, and both forms at once, are errors.
+  std::string short_site = stretched;
+  short_site.replace(short_site.find("length_m = 10.0"), 15, "length_m = 2.0");
+  CHECK_THROWS_WITH_AS(data::parse_design_case(short_site, "s.toml"), doctest::Contains("allowed: at least release_length_m + runout_m = 11 m"),
+                       InputError);
+  std::string both = stretched;
+  both.replace(both.find("channel_width_m"), 0, "slope_deg = 30.0\n");
+  CHECK_THROWS_WITH_AS(data::parse_design_case(both, "s.toml"), doctest::Contains("give either slope_deg (one slope) or [[site.stretch]]"),
+                       InputError);
 }

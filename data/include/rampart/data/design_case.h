@@ -31,7 +31,8 @@ struct DesignCase {
   std::string name, title, source;
 
   // [site], prototype scale
-  double slope_deg = 0.0;
+  double slope_deg = 0.0;              // the slope, or with stretches the slope at the barrier
+  std::vector<FlumeStretch> stretches; // [[site.stretch]] from the top: global gravity, inclined bases
   double channel_width_m = 0.0;
   double channel_depth_m = 0.0;     // side-wall height: the barrier and the release must fit
   double release_length_m = 0.0;    // reservoir behind the gate, along the slope
@@ -81,6 +82,14 @@ struct DesignCase {
   double clock_factor() const { return std::sqrt(clock_lambda.value_or(lambda) / lambda); }
   bool quick = false;                   // a coarse budget: flagged in every output
   std::string quick_note;
+
+  // [reference]: known prototype values to set the DEM beside (e.g. upscaled measurements)
+  struct Reference {
+    std::string key, unit;  // F_peak_N, F_stat_N, v_mps, h_flow_m, h_deposit_m
+    double value = 0.0;
+  };
+  std::vector<Reference> reference;
+  std::string reference_source;
 
   // [design]
   std::vector<std::string> alpha_models{"froude", "onr", "hungr"};  // the first is the primary

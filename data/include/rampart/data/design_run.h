@@ -89,6 +89,14 @@ struct DesignRun {
 
   std::optional<RouteCheck> route_check;
 
+  struct ReferenceRow {
+    std::string key, unit;
+    double reference = 0.0;
+    Band dem;
+    double deviation = 0.0;  // (DEM mean − reference)/reference
+  };
+  std::vector<ReferenceRow> reference;  // the case's [reference] values beside the DEM
+
   std::vector<std::string> warnings, notes;
 };
 
