@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <numbers>
 
@@ -18,6 +19,8 @@ namespace rampart::data {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+// How far a signature measured at one probe value is extrapolated, in probe steps.
+constexpr double max_signature_extrapolation = 1.5;
 
 // Every wall group and the particles: a mechanism that is a property of the grains acts at
 // walls too, as LIGGGHTS applies rolling resistance and restitution to every contact.
@@ -81,6 +84,13 @@ std::vector<Mechanism> mechanism_library(const Scenario& sc, std::vector<std::st
     lib.push_back({"rolling_resistance", "rolling_friction", "-", "constant directional torque μ_r·R*·|F_n| at every contact (LIGGGHTS cdt)",
                    nominal, nominal + 0.25, 0.0, 0.6, 1.0, [](Scenario& s, double x) {
                      for (auto* g : all_groups(s)) g->rolling = engine::LawChoice{"cdt", {{"rolling_friction", x}}};
+                   }});
+    // The same physics by the elastic–plastic spring of LIGGGHTS epsd2: at rest it holds a
+    // pile by an elastic torque rather than a constant one, so deposits and late forces differ.
+    // Both sub-models are tried; the better one stands for rolling_resistance.
+    lib.push_back({"rolling_resistance", "rolling_friction", "-", "elastic-plastic rolling spring, limit μ_r·R*·|F_n| (LIGGGHTS epsd2)",
+                   nominal, nominal + 0.25, 0.0, 0.6, 1.0, [](Scenario& s, double x) {
+                     for (auto* g : all_groups(s)) g->rolling = engine::LawChoice{"epsd2", {{"rolling_friction", x}}};
                    }});
   }
   lib.push_back({"sidewall_friction", "friction", "-", "Coulomb friction of the side walls", friction_of(sc.side_laws),
@@ -436,8 +446,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     std::vector<std::vector<design::Feature>> features;
     std::vector<std::vector<double>> totals;
   };
-  std::vector<std::vector<Point>> probe_points(lib.size());  // every probe run, per mechanism, for the fit
-  std::vector<std::optional<CandidateResult>> best_variant(lib.size());
+  std::vector<std::vector<Point>> probe_points(lib.size());  // every probe run, per library entry, for the fit
+  // The best variant of each mechanism name (a name may have several sub-models) and its entry.
+  std::map<std::string, std::pair<std::size_t, CandidateResult>> best_variant;
   for (std::size_t v = 0; v < variants.size(); ++v) {
     const auto& mech = lib[variants[v].mechanism];
     CandidateResult c;
@@ -457,22 +468,36 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (std::size_t i = 0; i < S.size(); ++i) c.signature_z.push_back(sigma[i] > 0.0 ? S[i] / sigma[i] : nan);
     // The amplitude runs from the scenario's value towards this probe only (a = 1 at the probe),
     // up to the bound on that side: the other side has its own probe.
+    // A signature is measured at one value and responses are not linear: it is trusted out to
+    // 1.5 steps (the fit stage explores beyond with runs), and never past the bound.
     const double step = c.probe - c.nominal;
-    const double a_max = ((step > 0 ? c.hi : c.lo) - c.nominal) / step;
+    const double a_max = std::min(max_signature_extrapolation, ((step > 0 ? c.hi : c.lo) - c.nominal) / step);
     c.fit = design::fit_signature(dz, c.signature_z, 0.0, a_max, 1);
     c.parameter_estimate = c.nominal + c.fit.amplitude * step;
     c.delta_chi2 = c.fit.chi2_none - c.fit.chi2;
-    auto& b = best_variant[variants[v].mechanism];
-    if (!b || c.fit.aic < b->fit.aic) b = std::move(c);
+    c.model = mech.what;
+    const std::string name = c.mechanism;  // the key before c is moved
+    const auto it = best_variant.find(name);
+    if (it == best_variant.end() || c.fit.aic < it->second.second.fit.aic) best_variant[name] = {variants[v].mechanism, std::move(c)};
   }
-  std::vector<std::size_t> order;
-  for (std::size_t m = 0; m < lib.size(); ++m) {
-    if (best_variant[m]) order.push_back(m);
+  std::vector<std::size_t> order;  // library entries, best first
+  for (const auto& [name, entry] : best_variant) {
+    order.push_back(entry.first);
+    out.candidates.push_back(entry.second);
   }
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return best_variant[a]->fit.aic < best_variant[b]->fit.aic; });
-  for (std::size_t r = 0; r < order.size(); ++r) {
-    out.candidates.push_back(*best_variant[order[r]]);
-    out.candidates.back().rank = static_cast<int>(r + 1);
+  std::vector<std::size_t> by_aic(order.size());
+  for (std::size_t i = 0; i < by_aic.size(); ++i) by_aic[i] = i;
+  std::sort(by_aic.begin(), by_aic.end(), [&](std::size_t a, std::size_t b) { return out.candidates[a].fit.aic < out.candidates[b].fit.aic; });
+  {
+    std::vector<CandidateResult> ranked;
+    std::vector<std::size_t> ranked_order;
+    for (std::size_t r = 0; r < by_aic.size(); ++r) {
+      ranked.push_back(out.candidates[by_aic[r]]);
+      ranked.back().rank = static_cast<int>(r + 1);
+      ranked_order.push_back(order[by_aic[r]]);
+    }
+    out.candidates = std::move(ranked);
+    order = std::move(ranked_order);
   }
   const double chi2_none = chi2_of(out.before);
   // A candidate explains the deviation when its amplitude is at least 3σ from zero (Δχ² ≥ 9)

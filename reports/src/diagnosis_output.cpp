@@ -70,6 +70,7 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
     for (double x : c.signature_z) sz.push_back(json_number(x));
     cands.push_back({{"rank", c.rank},
                      {"mechanism", c.mechanism},
+                     {"model", c.model},
                      {"parameter", c.parameter},
                      {"unit", c.unit},
                      {"nominal", c.nominal},

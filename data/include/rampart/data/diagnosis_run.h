@@ -54,6 +54,7 @@ struct DiagnosisOptions {
 
 struct CandidateResult {
   std::string mechanism, parameter, unit;
+  std::string model;                 // the sub-model that stood for the mechanism (its description)
   double nominal = 0.0, probe = 0.0, lo = 0.0, hi = 0.0;
   std::vector<double> signature_z;   // feature change at the probe value, in σ of the comparison
   design::SignatureFit fit;
