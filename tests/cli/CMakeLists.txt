@@ -169,3 +169,6 @@ rampart_cli_test(diagnose-cell-count 2 "recording-3-cells.csv: 3 load-cell colum
 rampart_cli_test(report-diagnosis 0 "report written: diag-report.pdf \\([0-9]+ pages\\).*diag-report-force.csv" PRESENT diag-report.pdf
   ARGS report diag-rolling/diagnosis.json --out diag-report.pdf)
 set_tests_properties(cli:report-diagnosis PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+rampart_cli_test(diagnose-quick 0 "1 +rolling_resistance .*verdict: explained" PRESENT diag-quick/diagnosis.json
+  ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-quick --quick --threads 2 --quiet)
+set_tests_properties(cli:diagnose-quick PROPERTIES FIXTURES_REQUIRED diag_recordings)
