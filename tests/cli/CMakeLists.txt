@@ -172,3 +172,7 @@ set_tests_properties(cli:report-diagnosis PROPERTIES DEPENDS cli:diagnose-concea
 rampart_cli_test(diagnose-quick 0 "1 +rolling_resistance .*verdict: explained" PRESENT diag-quick/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-quick --quick --threads 2 --quiet)
 set_tests_properties(cli:diagnose-quick PROPERTIES FIXTURES_REQUIRED diag_recordings)
+rampart_cli_test(diagnose-observed-bad-key 2 "observed-bad-key.json: retained_kg: unknown key; allowed: deposit_height_m, retained_mass_kg"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --observed ${PROJECT_SOURCE_DIR}/tests/cli/observed-bad-key.json)
+rampart_cli_test(diagnose-probe-missing-column 2 "probe-no-h.csv.*v_mean_mps"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --probe ${PROJECT_SOURCE_DIR}/tests/cli/probe-no-h.csv)
