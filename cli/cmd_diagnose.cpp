@@ -34,6 +34,8 @@ std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
   add_optional(*sub, "--budget-runs", o->budget_runs, "Most scenario runs to spend (default: as planned, about 25 for 9 candidates)");
   add_optional(*sub, "--seeds", o->seeds, "Seeds of the noise-band ensemble and of the verification (default 5)");
   add_optional(*sub, "--mechanisms", o->mechanisms, "Comma-separated candidates (default all): rolling_resistance, sidewall_friction, …");
+  add_optional(*sub, "--run-cache", o->run_cache, "Folder of finished runs shared between diagnoses of one scenario (reused only by the "
+                                                  "same build, seed and thread count)");
   sub->add_option("--threads", o->threads, "Cores for the runs (0: all); results do not depend on it")->check(CLI::Range(0, 1024));
   sub->add_flag("--quick", o->quick, "A first answer: 3 seeds, candidates ranked, no fit runs");
   sub->add_flag("--quiet", o->quiet, "No progress line");
@@ -64,6 +66,7 @@ int run_diagnose(const DiagnoseOptions& o) {
     std::stringstream ss(*o.mechanisms);
     for (std::string m; std::getline(ss, m, ',');) opts.mechanisms.push_back(m);
   }
+  if (o.run_cache) opts.run_cache = std::filesystem::path(*o.run_cache);
   const int cores = cores_to_use(o.threads);
   data::LocalJobRunner runner(cores);
   StopOnInterrupt interrupt;
@@ -82,14 +85,15 @@ int run_diagnose(const DiagnoseOptions& o) {
     t.row({d.name + (d.significant ? " *" : ""), reports::num(d.observed), reports::num(d.predicted),
            std::isfinite(d.z) ? fmt::format("{:+.1f}", d.z) : "-"});
   }
-  std::printf("%s vs %s: %d runs, %.0f s; sensor noise %.3g N, time shift %+.3f s\n%s", sc.name.c_str(), o.recording.c_str(), r.runs,
+  std::printf("%s vs %s: %d runs (%d reused), %.0f s; sensor noise %.3g N, time shift %+.3f s\n%s", sc.name.c_str(), o.recording.c_str(), r.runs, r.runs_reused,
               r.wall_s, r.noise_sd_N, r.time_shift_s, t.str().c_str());
   if (!r.candidates.empty()) {
-    reports::TextTable c({"rank", "mechanism", "estimate", "delta_chi2"});
+    reports::TextTable c({"rank", "mechanism", "estimate", "delta_chi2", "chi2 confirmed"});
     for (const auto& x : r.candidates) {
       c.row({std::to_string(x.rank), x.mechanism, fmt::format("{} = {}", x.parameter, reports::num(x.parameter_estimate)),
-             reports::num(x.delta_chi2)});
+             reports::num(x.delta_chi2), x.confirmed_chi2 ? reports::num(*x.confirmed_chi2) : "-"});
     }
+    std::printf("chi2 of the scenario as it is (fit measure): %s\n", reports::num(r.chi2_nominal).c_str());
     std::printf("%s", c.str().c_str());
   }
   std::printf("RMSE of F_total: before %.3g N, floor %.3g N%s\nverdict: %s\n%s\n", r.rmse_before_N, r.rmse_floor_N,

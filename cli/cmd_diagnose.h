@@ -9,7 +9,7 @@ namespace rampart::cli {
 
 struct DiagnoseOptions {
   std::string scenario, recording;
-  std::optional<std::string> probe, observed, out, mechanisms;
+  std::optional<std::string> probe, observed, out, mechanisms, run_cache;
   std::optional<double> budget_runs, seeds;
   int threads = 0;
   bool quick = false;

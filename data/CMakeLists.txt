@@ -40,6 +40,7 @@ add_library(rampart_data
   src/job_runner.cpp
   src/recording.cpp
   src/diagnosis_run.cpp
+  src/run_cache.cpp
   src/vtk_snapshot.cpp
   src/validation_plan.cpp
   ${rampart_embedded_cpp}

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <rampart/data/run_cache.h>
 #include <rampart/data/scenario_run.h>
 #include <rampart/engine/clump.h>
 #include <rampart/engine/error.h>
@@ -177,6 +178,7 @@ std::vector<Mechanism> mechanism_library(const Scenario& sc, std::vector<std::st
                      s.mass_kg = mass;
                      s.time_step_s = 0.0;
                    }});
+    lib.back().discrete = true;
   } else {
     note("particle_shape left out: it replaces monodisperse spheres inserted by Rampart");
   }
@@ -205,31 +207,54 @@ struct RunSet {
   std::vector<std::vector<std::vector<double>>> cells;  // [run][cell][sample]
 };
 
+// One run of the diagnosis: the scenario with a mechanism applied, a seed, and the label that
+// names the change (the run cache's key with the scenario text, seed, threads and build).
+struct RunJob {
+  Scenario scenario;
+  std::uint64_t seed = 1;
+  std::string label;
+};
+
 struct Runner {
   JobRunner& runner;
   const DiagnosisOptions& options;
   double interval_s;
   design::FeatureOptions features;
   int& runs;
+  int& reused;
+  std::string scenario_hash;
+  std::optional<RunCache> cache;
   std::string phase;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
 
-  RunSet run(const std::vector<std::pair<Scenario, std::uint64_t>>& jobs_in, double cost = 1.0) {
+  RunSet run(const std::vector<RunJob>& jobs_in, double cost = 1.0) {
     RunSet out;
     out.records.resize(jobs_in.size());
     std::mutex m;
-    std::size_t done = 0;
+    std::size_t done = 0, hits = 0;
+    const std::string build = cache ? RunCache::build_tag() : std::string();
     std::vector<Job> jobs;
     for (std::size_t k = 0; k < jobs_in.size(); ++k) {
       jobs.push_back({fmt::format("{} {}", phase, k), [&, k](int threads) {
-                        RunControl c;
-                        c.stop = options.stop;
-                        auto r = run_scenario(jobs_in[k].first, jobs_in[k].second, threads, c);
-                        if (r.partial) throw InputError("diagnosis interrupted");
-                        r.record.force = design::resample_force(r.record.force, interval_s);
+                        const auto& in = jobs_in[k];
+                        const std::string key = fmt::format("build {} | scenario {} | {} | seed {} | threads {}", build, scenario_hash,
+                                                            in.label, in.seed, threads);
+                        std::optional<design::RunRecord> rec;
+                        if (cache) rec = cache->load(key);
+                        const bool hit = rec.has_value();
+                        if (!rec) {
+                          RunControl c;
+                          c.stop = options.stop;
+                          auto r = run_scenario(in.scenario, in.seed, threads, c);
+                          if (r.partial) throw InputError("diagnosis interrupted");
+                          if (cache) cache->store(key, r.record);
+                          rec = std::move(r.record);
+                        }
+                        rec->force = design::resample_force(rec->force, interval_s);
                         std::lock_guard lock(m);
-                        out.records[k] = std::move(r.record);
+                        out.records[k] = std::move(*rec);
                         ++done;
+                        hits += hit ? 1 : 0;
                         if (options.progress) {
                           const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                           options.progress(fmt::format("diagnose: {} {}/{} runs, {:.0f} s", phase, done, jobs_in.size(), w));
@@ -237,7 +262,8 @@ struct Runner {
                       }});
     }
     runner.run_all(jobs);
-    runs += static_cast<int>(std::ceil(cost * static_cast<double>(jobs_in.size())));
+    runs += static_cast<int>(std::ceil(cost * static_cast<double>(jobs_in.size() - hits)));
+    reused += static_cast<int>(hits);
     for (const auto& r : out.records) {
       out.features.push_back(design::extract_features(r, features));
       out.totals.push_back(r.force.total_N);
@@ -260,16 +286,6 @@ std::vector<double> column_means(const std::vector<std::vector<design::Feature>>
   return st.mean;
 }
 
-// Piecewise-linear surrogate of each feature over the evaluated parameter values (linear
-// beyond the ends), so the fit reuses every run made so far.
-double interpolate(const std::vector<double>& p, const std::vector<double>& y, double x) {
-  if (p.size() == 1) return y[0];
-  std::size_t i = 1;
-  while (i + 1 < p.size() && x > p[i]) ++i;
-  const double t = (x - p[i - 1]) / (p[i] - p[i - 1]);
-  return y[i - 1] + t * (y[i] - y[i - 1]);
-}
-
 std::string signed_percent(double observed, double predicted) {
   if (!std::isfinite(observed) || !std::isfinite(predicted) || predicted == 0.0) return "";
   return fmt::format(" ({:+.0f} %)", 100.0 * (observed - predicted) / std::abs(predicted));
@@ -279,7 +295,7 @@ std::string signed_percent(double observed, double predicted) {
 
 DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRunner& runner, const DiagnosisOptions& o_in) {
   DiagnosisOptions o = o_in;
-  if (o.quick) o.ensemble_seeds = std::min(o.ensemble_seeds, 3), o.fit_evaluations = 0, o.verify_seeds = 0;
+  if (o.quick) o.ensemble_seeds = std::min(o.ensemble_seeds, 3), o.confirm_candidates = 0, o.fit_evaluations = 0, o.verify_seeds = 0;
   if (o.ensemble_seeds < 2) throw InputError(fmt::format("ensemble of {} seeds: allowed: at least 2 (the issue asks for 5)", o.ensemble_seeds));
   const auto t0 = std::chrono::steady_clock::now();
   DiagnosisResult out;
@@ -311,13 +327,14 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     double n = o.ensemble_seeds;
     double worst = 1.0;
     for (const auto& m : lib) n += m.cost_factor * o.signature_seeds, worst = std::max(worst, m.cost_factor);
-    n += worst * (o.fit_evaluations * (o.signature_seeds + 1) + o.verify_seeds);
+    n += worst * ((o.confirm_candidates + o.fit_evaluations) * (o.signature_seeds + 1) + o.verify_seeds);
     return static_cast<int>(std::ceil(n));
   };
   if (o.budget_runs > 0) {
-    while (planned() > o.budget_runs && (o.fit_evaluations > 1 || o.verify_seeds > 3)) {
+    while (planned() > o.budget_runs && (o.fit_evaluations > 1 || o.verify_seeds > 3 || o.confirm_candidates > 1)) {
       if (o.verify_seeds > 3) --o.verify_seeds;
-      else --o.fit_evaluations;
+      else if (o.fit_evaluations > 1) --o.fit_evaluations;
+      else --o.confirm_candidates;
     }
     if (planned() > o.budget_runs) {
       throw InputError(fmt::format("--budget-runs {}: this diagnosis needs at least {} runs ({} ensemble seeds, {} candidates); allowed: "
@@ -328,12 +345,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
 
   design::FeatureOptions fo;
   fo.summary = summary_options(sc);
-  Runner run{runner, o, out.interval_s, fo, out.runs};
+  Runner run{runner, o, out.interval_s, fo, out.runs, out.runs_reused, fnv1a64_hex(sc.text), std::nullopt, "ensemble"};
+  if (o.run_cache) run.cache.emplace(*o.run_cache);
 
   // 1. The noise band: the scenario as it is, several seeds.
-  run.phase = "ensemble";
-  std::vector<std::pair<Scenario, std::uint64_t>> jobs;
-  for (int k = 0; k < o.ensemble_seeds; ++k) jobs.push_back({sc, o.first_seed + static_cast<std::uint64_t>(k)});
+  std::vector<RunJob> jobs;
+  for (int k = 0; k < o.ensemble_seeds; ++k) jobs.push_back({sc, o.first_seed + static_cast<std::uint64_t>(k), "as given"});
   const RunSet ens = run.run(jobs);
   // The recording's cells are the scenario's: their heights come from the runs.
   if (rec_in.has_cells && !ens.records.empty()) rec.force.cell_height_m = ens.records.front().force.cell_height_m;
@@ -415,118 +432,15 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     return finish();
   }
 
-  // 2. Signatures: each mechanism at its probe value (both sides of the scenario's value for a
-  // parameter it already has), seeds paired with the ensemble's, so the difference is the
-  // mechanism's and not the seeds'.
-  run.phase = "signatures";
-  std::vector<double> dz, sigma;
-  for (const auto& d : out.before) dz.push_back(d.z), sigma.push_back(d.sigma);
-  struct Variant {
-    std::size_t mechanism;
-    double probe;
-  };
-  std::vector<Variant> variants;
-  for (std::size_t m = 0; m < lib.size(); ++m) {
-    variants.push_back({m, lib[m].probe});
-    if (std::isfinite(lib[m].probe_other)) variants.push_back({m, lib[m].probe_other});
-  }
-  std::vector<std::pair<Scenario, std::uint64_t>> sig_jobs;
-  double cost = 0.0;
-  for (const auto& v : variants) {
-    cost += lib[v.mechanism].cost_factor;
-    for (int k = 0; k < o.signature_seeds; ++k) {
-      Scenario s = sc;
-      lib[v.mechanism].apply(s, v.probe);
-      sig_jobs.push_back({s, o.first_seed + static_cast<std::uint64_t>(k)});
-    }
-  }
-  const RunSet sig = run.run(sig_jobs, variants.empty() ? 1.0 : cost / static_cast<double>(variants.size()));
+  // The fit's misfit of a parameter value run with k seeds: the features' χ² against the
+  // recording, each σ² = s²·(1 + 1/k) + sensor² (one record about a k-seed mean), plus the force
+  // history's χ² over the residual windows against the ensemble's band — the whole recording
+  // counts. Confirmation and fit rank by it.
   struct Point {
     double p;
     std::vector<std::vector<design::Feature>> features;
     std::vector<std::vector<double>> totals;
   };
-  std::vector<std::vector<Point>> probe_points(lib.size());  // every probe run, per library entry, for the fit
-  // The best variant of each mechanism name (a name may have several sub-models) and its entry.
-  std::map<std::string, std::pair<std::size_t, CandidateResult>> best_variant;
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    const auto& mech = lib[variants[v].mechanism];
-    CandidateResult c;
-    c.mechanism = mech.name, c.parameter = mech.parameter, c.unit = mech.unit;
-    c.nominal = mech.nominal, c.probe = variants[v].probe, c.lo = mech.lo, c.hi = mech.hi;
-    Point pt{c.probe, {}, {}};
-    std::vector<double> S(dz.size(), 0.0);
-    for (int k = 0; k < o.signature_seeds; ++k) {
-      const std::size_t idx = v * static_cast<std::size_t>(o.signature_seeds) + static_cast<std::size_t>(k);
-      const auto& fc = sig.features[idx];
-      const auto& fn = ens.features[static_cast<std::size_t>(k)];
-      pt.features.push_back(fc);
-      pt.totals.push_back(sig.totals[idx]);
-      for (std::size_t i = 0; i < S.size(); ++i) S[i] += (fc[i].value - fn[i].value) / o.signature_seeds;
-    }
-    probe_points[variants[v].mechanism].push_back(std::move(pt));
-    for (std::size_t i = 0; i < S.size(); ++i) c.signature_z.push_back(sigma[i] > 0.0 ? S[i] / sigma[i] : nan);
-    // The amplitude runs from the scenario's value towards this probe only (a = 1 at the probe),
-    // up to the bound on that side: the other side has its own probe.
-    // A signature is measured at one value and responses are not linear: it is trusted out to
-    // 1.5 steps (the fit stage explores beyond with runs), and never past the bound.
-    const double step = c.probe - c.nominal;
-    const double a_max = std::min(max_signature_extrapolation, ((step > 0 ? c.hi : c.lo) - c.nominal) / step);
-    c.fit = design::fit_signature(dz, c.signature_z, 0.0, a_max, 1);
-    c.parameter_estimate = c.nominal + c.fit.amplitude * step;
-    c.delta_chi2 = c.fit.chi2_none - c.fit.chi2;
-    c.model = mech.what;
-    const std::string name = c.mechanism;  // the key before c is moved
-    const auto it = best_variant.find(name);
-    if (it == best_variant.end() || c.fit.aic < it->second.second.fit.aic) best_variant[name] = {variants[v].mechanism, std::move(c)};
-  }
-  std::vector<std::size_t> order;  // library entries, best first
-  for (const auto& [name, entry] : best_variant) {
-    order.push_back(entry.first);
-    out.candidates.push_back(entry.second);
-  }
-  std::vector<std::size_t> by_aic(order.size());
-  for (std::size_t i = 0; i < by_aic.size(); ++i) by_aic[i] = i;
-  std::sort(by_aic.begin(), by_aic.end(), [&](std::size_t a, std::size_t b) { return out.candidates[a].fit.aic < out.candidates[b].fit.aic; });
-  {
-    std::vector<CandidateResult> ranked;
-    std::vector<std::size_t> ranked_order;
-    for (std::size_t r = 0; r < by_aic.size(); ++r) {
-      ranked.push_back(out.candidates[by_aic[r]]);
-      ranked.back().rank = static_cast<int>(r + 1);
-      ranked_order.push_back(order[by_aic[r]]);
-    }
-    out.candidates = std::move(ranked);
-    order = std::move(ranked_order);
-  }
-  const double chi2_none = chi2_of(out.before);
-  // A candidate explains the deviation when its amplitude is at least 3σ from zero (Δχ² ≥ 9)
-  // and it beats doing nothing by the information criterion.
-  const bool explains = !out.candidates.empty() && out.candidates.front().delta_chi2 >= 9.0 && out.candidates.front().fit.aic < chi2_none;
-  if (!explains) {
-    out.verdict = "unexplained";
-    for (const auto* d : significant) out.unexplained_features.push_back(d->name);
-    out.summary = fmt::format("The recording departs from the simulation: {}. No candidate mechanism explains it: the best, {}, reduces χ² "
-                              "by only {:.3g} (9 would be a 3σ effect). Features left unexplained: {}.",
-                              where_text(), out.candidates.empty() ? "none" : out.candidates.front().mechanism,
-                              out.candidates.empty() ? 0.0 : out.candidates.front().delta_chi2, fmt::join(out.unexplained_features, ", "));
-    return finish();
-  }
-
-  // 3. Fit the best candidate's parameter: a bounded 1-D search on the χ² of the features
-  // against the recording, starting from every run made so far (the scenario's value, the
-  // probes) and the signature's linear estimate; each step brackets the minimum with a
-  // parabola through the best point and its neighbours, or steps outward while χ² falls.
-  const std::size_t best_index = order.front();
-  const Mechanism& best = lib[best_index];
-  const auto& cand = out.candidates.front();
-  DiagnosisResult::Selected sel;
-  sel.mechanism = best.name, sel.parameter = best.parameter, sel.unit = best.unit;
-  std::vector<Point> pts{{best.nominal, ens.features, ens.totals}};
-  for (auto& p : probe_points[best_index]) pts.push_back(p);
-  // The misfit of a parameter value run with k seeds: the features' χ² against the recording,
-  // each σ² = s²·(1 + 1/k) + sensor² (one record about a k-seed mean), plus the force history's
-  // χ² over the residual windows against the ensemble's band — the whole recording counts.
   std::vector<double> var_t(n, 0.0);
   for (std::size_t t = 0; t < n; ++t) {
     for (const auto& tot : ens.totals) var_t[t] += (tot[t] - out.before_mean_N[t]) * (tot[t] - out.before_mean_N[t]);
@@ -556,6 +470,191 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
     return s;
   };
+  out.chi2_nominal = chi2_at(Point{0.0, ens.features, ens.totals});
+
+  // Every run made, per library entry and value, seeds counted up from first_seed: a request for
+  // more seeds at a value runs only the missing ones, and all requests of a stage run as one batch.
+  std::vector<std::vector<Point>> points(lib.size());
+  for (std::size_t m = 0; m < lib.size(); ++m) points[m].push_back({lib[m].nominal, ens.features, ens.totals});
+  const auto same_value = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a)); };
+  struct Request {
+    std::size_t mechanism;
+    double value;
+    int seeds;
+  };
+  const auto ensure = [&](const std::vector<Request>& requests) {
+    std::vector<RunJob> batch;
+    std::vector<std::pair<std::size_t, std::size_t>> where;  // (mechanism, point) of each job
+    double cost = 0.0;
+    for (const auto& q : requests) {
+      auto& list = points[q.mechanism];
+      std::size_t i = 0;
+      while (i < list.size() && !same_value(list[i].p, q.value)) ++i;
+      if (i == list.size()) list.push_back({q.value, {}, {}});
+      int queued = 0;
+      for (const auto& w : where) queued += w == std::pair{q.mechanism, i} ? 1 : 0;
+      for (int k = static_cast<int>(list[i].features.size()) + queued; k < q.seeds; ++k) {
+        Scenario s = sc;
+        const auto& mech = lib[q.mechanism];
+        mech.apply(s, q.value);
+        batch.push_back({std::move(s), o.first_seed + static_cast<std::uint64_t>(k),
+                         fmt::format("{} [{}] {} = {:.17g}", mech.name, mech.what, mech.parameter, q.value)});
+        where.push_back({q.mechanism, i});
+        cost += mech.cost_factor;
+      }
+    }
+    if (batch.empty()) return;
+    const RunSet r = run.run(batch, cost / static_cast<double>(batch.size()));
+    for (std::size_t j = 0; j < batch.size(); ++j) {
+      auto& pt = points[where[j].first][where[j].second];
+      pt.features.push_back(r.features[j]);
+      pt.totals.push_back(r.totals[j]);
+    }
+  };
+  const auto point_of = [&](std::size_t m, double x) -> const Point& {
+    for (const auto& p : points[m]) {
+      if (same_value(p.p, x)) return p;
+    }
+    throw std::logic_error("diagnosis: no runs at the requested value");
+  };
+
+  // 2. Signatures: each mechanism at its probe value (both sides of the scenario's value for a
+  // parameter it already has), seeds paired with the ensemble's, so the difference is the
+  // mechanism's and not the seeds'.
+  run.phase = "signatures";
+  std::vector<double> dz, sigma;
+  for (const auto& d : out.before) dz.push_back(d.z), sigma.push_back(d.sigma);
+  struct Variant {
+    std::size_t mechanism;
+    double probe;
+  };
+  std::vector<Variant> variants;
+  for (std::size_t m = 0; m < lib.size(); ++m) {
+    variants.push_back({m, lib[m].probe});
+    if (std::isfinite(lib[m].probe_other)) variants.push_back({m, lib[m].probe_other});
+  }
+  {
+    std::vector<Request> rq;
+    for (const auto& v : variants) rq.push_back({v.mechanism, v.probe, o.signature_seeds});
+    ensure(rq);
+  }
+  // The best variant of each mechanism name (a name may have several sub-models) and its entry.
+  std::map<std::string, std::pair<std::size_t, CandidateResult>> best_variant;
+  for (const auto& v : variants) {
+    const auto& mech = lib[v.mechanism];
+    CandidateResult c;
+    c.mechanism = mech.name, c.parameter = mech.parameter, c.unit = mech.unit;
+    c.nominal = mech.nominal, c.probe = v.probe, c.lo = mech.lo, c.hi = mech.hi;
+    const Point& pt = point_of(v.mechanism, v.probe);
+    std::vector<double> S(dz.size(), 0.0);
+    for (int k = 0; k < o.signature_seeds; ++k) {
+      const auto& fc = pt.features[static_cast<std::size_t>(k)];
+      const auto& fn = ens.features[static_cast<std::size_t>(k)];
+      for (std::size_t i = 0; i < S.size(); ++i) S[i] += (fc[i].value - fn[i].value) / o.signature_seeds;
+    }
+    for (std::size_t i = 0; i < S.size(); ++i) c.signature_z.push_back(sigma[i] > 0.0 ? S[i] / sigma[i] : nan);
+    // The amplitude runs from the scenario's value towards this probe only (a = 1 at the probe),
+    // up to the bound on that side: the other side has its own probe.
+    // A signature is measured at one value and responses are not linear: it is trusted out to
+    // 1.5 steps (the confirmation and the fit explore with runs), and never past the bound.
+    const double step = c.probe - c.nominal;
+    const double a_max = mech.discrete ? 1.0 : std::min(max_signature_extrapolation, ((step > 0 ? c.hi : c.lo) - c.nominal) / step);
+    c.fit = design::fit_signature(dz, c.signature_z, 0.0, a_max, 1);
+    c.parameter_estimate = c.nominal + c.fit.amplitude * step;
+    if (mech.discrete) c.parameter_estimate = c.fit.amplitude >= 0.5 ? c.probe : c.nominal;
+    c.delta_chi2 = c.fit.chi2_none - c.fit.chi2;
+    c.model = mech.what;
+    const std::string name = c.mechanism;  // the key before c is moved
+    const auto it = best_variant.find(name);
+    if (it == best_variant.end() || c.fit.aic < it->second.second.fit.aic) best_variant[name] = {v.mechanism, std::move(c)};
+  }
+  std::vector<std::size_t> order;  // library entries, best first
+  for (const auto& [name, entry] : best_variant) {
+    order.push_back(entry.first);
+    out.candidates.push_back(entry.second);
+  }
+  // Ranks by a key; ties keep the present order.
+  const auto rank_by = [&](const std::function<double(const CandidateResult&)>& key) {
+    std::vector<std::size_t> idx(order.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return key(out.candidates[a]) < key(out.candidates[b]); });
+    std::vector<CandidateResult> ranked;
+    std::vector<std::size_t> ranked_order;
+    for (std::size_t r = 0; r < idx.size(); ++r) {
+      ranked.push_back(out.candidates[idx[r]]);
+      ranked.back().rank = static_cast<int>(r + 1);
+      ranked_order.push_back(order[idx[r]]);
+    }
+    out.candidates = std::move(ranked);
+    order = std::move(ranked_order);
+  };
+  rank_by([](const CandidateResult& c) { return c.fit.aic; });
+  const double chi2_none = chi2_of(out.before);
+  // A candidate explains the deviation when its amplitude is at least 3σ from zero (Δχ² ≥ 9)
+  // and it beats doing nothing by the information criterion.
+  bool explains = !out.candidates.empty() && out.candidates.front().delta_chi2 >= 9.0 && out.candidates.front().fit.aic < chi2_none;
+
+  // 2b. Confirmation: a signature is linear and measured at one value, so two mechanisms can
+  // screen alike and differ once run. The best few (each at least a 3σ screening effect) are
+  // re-run at their estimates with signature_seeds + 1 seeds and ranked again by the fit's χ²
+  // plus two per parameter (AIC), so the ranking stands on real runs; the winner's runs are the
+  // fit's first evaluation.
+  if (explains && !o.quick && o.confirm_candidates > 0) {
+    run.phase = "confirm";
+    std::vector<Request> rq;
+    std::vector<std::size_t> confirmed;
+    for (std::size_t r = 0; r < out.candidates.size() && confirmed.size() < static_cast<std::size_t>(o.confirm_candidates); ++r) {
+      auto& c = out.candidates[r];
+      if (c.delta_chi2 < 9.0) continue;
+      const auto& mech = lib[order[r]];
+      const double x = std::clamp(c.parameter_estimate, mech.lo, mech.hi);
+      c.confirmed_value = x;
+      rq.push_back({order[r], x, o.signature_seeds + 1});
+      confirmed.push_back(r);
+    }
+    ensure(rq);
+    for (const auto r : confirmed) {
+      auto& c = out.candidates[r];
+      const Point& pt = point_of(order[r], *c.confirmed_value);
+      c.confirmed_chi2 = chi2_at(pt);
+      c.confirmed_seeds = static_cast<int>(pt.features.size());
+    }
+    rank_by([](const CandidateResult& c) {
+      return c.confirmed_chi2 ? *c.confirmed_chi2 + 2.0 : std::numeric_limits<double>::infinity();
+    });
+    // Explained only if a confirmed run beats the scenario as it is by a 3σ margin.
+    const auto& top = out.candidates.front();
+    if (!top.confirmed_chi2 || *top.confirmed_chi2 + 2.0 > out.chi2_nominal - 9.0) {
+      explains = false;
+      out.notes.push_back(fmt::format("confirmation: the best candidate re-run at its estimate has χ² {:.4g} against {:.4g} for the "
+                                      "scenario as it is; the screening's promise did not hold",
+                                      top.confirmed_chi2.value_or(nan), out.chi2_nominal));
+    }
+  }
+  if (!explains) {
+    out.verdict = "unexplained";
+    for (const auto* d : significant) out.unexplained_features.push_back(d->name);
+    out.summary = fmt::format("The recording departs from the simulation: {}. No candidate mechanism explains it: the best, {}, reduces χ² "
+                              "by only {:.3g} (9 would be a 3σ effect). Features left unexplained: {}.",
+                              where_text(), out.candidates.empty() ? "none" : out.candidates.front().mechanism,
+                              out.candidates.empty() ? 0.0
+                              : out.candidates.front().confirmed_chi2
+                                  ? out.chi2_nominal - *out.candidates.front().confirmed_chi2
+                                  : out.candidates.front().delta_chi2,
+                              fmt::join(out.unexplained_features, ", "));
+    return finish();
+  }
+
+  // 3. Fit the best candidate's parameter: a bounded 1-D search on the χ² of the features
+  // against the recording, starting from every run made so far (the scenario's value, the
+  // probes, the confirmation); each step brackets the minimum with a parabola through the best
+  // point and its neighbours, or steps outward while χ² falls.
+  const std::size_t best_index = order.front();
+  const Mechanism& best = lib[best_index];
+  const auto& cand = out.candidates.front();
+  DiagnosisResult::Selected sel;
+  sel.mechanism = best.name, sel.parameter = best.parameter, sel.unit = best.unit;
+  const auto& pts = points[best_index];
   // A least-squares parabola through the evaluated (value, χ²): noisy χ² from few seeds is
   // smoothed rather than interpolated.
   struct Parabola {
@@ -628,15 +727,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   for (const auto& p : pts) {
     if (next && std::abs(p.p - *next) < tol) next = next_value();
   }
-  for (int e = 0; e < o.fit_evaluations && next; ++e) {
-    std::vector<std::pair<Scenario, std::uint64_t>> fj;
-    for (int k = 0; k <= o.signature_seeds; ++k) {
-      Scenario s = sc;
-      best.apply(s, *next);
-      fj.push_back({s, o.first_seed + static_cast<std::uint64_t>(k)});
-    }
-    const RunSet fr = run.run(fj, best.cost_factor);
-    pts.push_back({*next, fr.features, fr.totals});
+  // A discrete mechanism has nothing to fit: its value is the one confirmed.
+  for (int e = 0; e < o.fit_evaluations && next && !best.discrete; ++e) {
+    ensure({{best_index, *next, o.signature_seeds + 1}});
     next = next_value();
   }
   for (const auto& p : pts) {
@@ -673,24 +766,14 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   }
 
   // 4. Verify: the fitted model with the ensemble's seeds, reusing the runs already at that value.
+  if (o.verify_seeds > 0) {
+    run.phase = "verify";
+    ensure({{best_index, sel.value, o.verify_seeds}});
+  }
   std::vector<std::vector<design::Feature>> after_features;
   std::vector<std::vector<double>> after_totals;
   for (const auto& p : pts) {
-    if (std::abs(p.p - sel.value) < 1e-12 * std::max(1.0, std::abs(sel.value))) after_features = p.features, after_totals = p.totals;
-  }
-  if (o.verify_seeds > 0) {
-    run.phase = "verify";
-    std::vector<std::pair<Scenario, std::uint64_t>> vj;
-    for (int k = static_cast<int>(after_features.size()); k < o.verify_seeds; ++k) {
-      Scenario s = sc;
-      best.apply(s, sel.value);
-      vj.push_back({s, o.first_seed + static_cast<std::uint64_t>(k)});
-    }
-    if (!vj.empty()) {
-      const RunSet vr = run.run(vj, best.cost_factor);
-      for (const auto& f : vr.features) after_features.push_back(f);
-      for (const auto& t : vr.totals) after_totals.push_back(t);
-    }
+    if (same_value(p.p, sel.value)) after_features = p.features, after_totals = p.totals;
   }
   out.selected = sel;
   if (after_features.size() >= 2) {

@@ -882,13 +882,17 @@ ReportOutput diagnosis_report(const json& j, const std::filesystem::path& result
 
   d.blocks.push_back(heading("3 Candidates"));
   Table ct;
-  ct.header = {"rank", "mechanism", "parameter", "scenario", "probe", "estimate", "Δχ²", "AIC"};
-  ct.column_weights = {0.6, 2.2, 2.0, 1.0, 1.0, 1.1, 1.0, 1.0};
+  ct.header = {"rank", "mechanism", "parameter", "scenario", "probe", "estimate", "Δχ²", "AIC", "χ² run"};
+  ct.column_weights = {0.6, 2.2, 2.0, 1.0, 1.0, 1.1, 1.0, 1.0, 1.0};
   for (const auto& c : j["candidates"]) {
     ct.rows.push_back({std::to_string(c.value("rank", 0)), c.value("mechanism", std::string()), c.value("parameter", std::string()),
-                       num(g(c, "nominal")), num(g(c, "probe")), num(g(c, "estimate")), num(g(c, "delta_chi2")), num(g(c, "aic"))});
+                       num(g(c, "nominal")), num(g(c, "probe")), num(g(c, "estimate")), num(g(c, "delta_chi2")), num(g(c, "aic")),
+                       c.contains("confirmed_chi2") && c["confirmed_chi2"].is_number() ? num(g(c, "confirmed_chi2")) : "—"});
   }
-  d.blocks.push_back(table_block(ct, "Signatures learnt on this scenario with seeds paired with the ensemble's; Δχ² against doing nothing"));
+  d.blocks.push_back(table_block(ct, fmt::format("Signatures learnt on this scenario with seeds paired with the ensemble's; Δχ² against "
+                                                 "doing nothing. χ² run: the best candidates re-run at their estimates (the scenario as "
+                                                 "it is: {}); they are ranked by it",
+                                                 j.contains("chi2_nominal") && j["chi2_nominal"].is_number() ? num(g(j, "chi2_nominal")) : "—")));
   if (j["selected"].is_object()) {
     Table st;
     st.header = {"evaluated value", "χ² (features and windows)", "RMSE (N)", "seeds"};

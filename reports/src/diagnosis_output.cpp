@@ -83,6 +83,9 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
                      {"chi2_none", json_number(c.fit.chi2_none)},
                      {"delta_chi2", json_number(c.delta_chi2)},
                      {"aic", json_number(c.fit.aic)},
+                     {"confirmed_value", c.confirmed_value ? json_number(*c.confirmed_value) : ordered_json(nullptr)},
+                     {"confirmed_chi2", c.confirmed_chi2 ? json_number(*c.confirmed_chi2) : ordered_json(nullptr)},
+                     {"confirmed_seeds", c.confirmed_seeds},
                      {"signature_z", sz}});
   }
   j["candidates"] = cands;
@@ -100,7 +103,9 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
   }
   j["after"] = deviations_json(r.after);
   j["unexplained_features"] = r.unexplained_features;
+  j["chi2_nominal"] = json_number(r.chi2_nominal);
   j["runs"] = r.runs;
+  j["runs_reused"] = r.runs_reused;
   j["wall_s"] = r.wall_s;
   j["notes"] = r.notes;
   j["warnings"] = r.warnings;
@@ -133,10 +138,11 @@ ordered_json write_diagnosis_outputs(const std::filesystem::path& dir, const dat
   }
   data::write_file_atomically(dir / "diagnosis-features.csv", ft);
   j["files"].push_back("diagnosis-features.csv");
-  std::string ct = "rank,mechanism,parameter,nominal,probe,estimate,delta_chi2,aic\n";
+  std::string ct = "rank,mechanism,parameter,nominal,probe,estimate,delta_chi2,aic,confirmed_value,confirmed_chi2\n";
+  const auto opt = [](const std::optional<double>& v) { return v ? fmt::format("{:.6g}", *v) : std::string(); };
   for (const auto& c : r.candidates) {
-    ct += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", c.rank, c.mechanism, c.parameter, c.nominal, c.probe,
-                      c.parameter_estimate, c.delta_chi2, c.fit.aic);
+    ct += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{}\n", c.rank, c.mechanism, c.parameter, c.nominal, c.probe,
+                      c.parameter_estimate, c.delta_chi2, c.fit.aic, opt(c.confirmed_value), opt(c.confirmed_chi2));
   }
   data::write_file_atomically(dir / "diagnosis-candidates.csv", ct);
   j["files"].push_back("diagnosis-candidates.csv");

@@ -153,7 +153,7 @@ rampart_cli_test(diagnose-make-recording 0 "tiny-rolling: done \\(seed 77" ARGS 
 rampart_cli_test(diagnose-make-control 0 "tiny: done \\(seed 78" ARGS simulate ${tiny} --seed 78 --out diag-rec-control --threads 1 --quiet)
 set_tests_properties(cli:diagnose-make-recording cli:diagnose-make-control PROPERTIES FIXTURES_SETUP diag_recordings)
 rampart_cli_test(diagnose-concealed-rolling 0 "rank +mechanism.*1 +rolling_resistance +rolling_friction = .*verdict: explained.*wrote diag-rolling/diagnosis.json"
-  PRESENT diag-rolling/diagnosis.json ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-rolling --threads 2 --quiet)
+  PRESENT diag-rolling/diagnosis.json ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-rolling --threads 2 --quiet --run-cache diag-cache)
 rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet)
 set_tests_properties(cli:diagnose-concealed-rolling cli:diagnose-control PROPERTIES FIXTURES_REQUIRED diag_recordings)
@@ -169,9 +169,11 @@ rampart_cli_test(diagnose-cell-count 2 "recording-3-cells.csv: 3 load-cell colum
 rampart_cli_test(report-diagnosis 0 "report written: diag-report.pdf \\([0-9]+ pages\\).*diag-report-force.csv" PRESENT diag-report.pdf
   ARGS report diag-rolling/diagnosis.json --out diag-report.pdf)
 set_tests_properties(cli:report-diagnosis PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
-rampart_cli_test(diagnose-quick 0 "1 +rolling_resistance .*verdict: explained" PRESENT diag-quick/diagnosis.json
-  ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-quick --quick --threads 2 --quiet)
-set_tests_properties(cli:diagnose-quick PROPERTIES FIXTURES_REQUIRED diag_recordings)
+# The quick diagnosis of the same recording finds the ensemble and signature runs of the full
+# one in the shared run cache: it makes no run of its own.
+rampart_cli_test(diagnose-quick 0 "0 runs \\([0-9]+ reused\\).*1 +rolling_resistance .*verdict: explained" PRESENT diag-quick/diagnosis.json
+  ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-quick --quick --threads 2 --quiet --run-cache diag-cache)
+set_tests_properties(cli:diagnose-quick PROPERTIES FIXTURES_REQUIRED diag_recordings DEPENDS cli:diagnose-concealed-rolling)
 rampart_cli_test(diagnose-observed-bad-key 2 "observed-bad-key.json: retained_kg: unknown key; allowed: deposit_height_m, retained_mass_kg"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --observed ${PROJECT_SOURCE_DIR}/tests/cli/observed-bad-key.json)
 rampart_cli_test(diagnose-probe-missing-column 2 "probe-no-h.csv.*v_mean_mps"

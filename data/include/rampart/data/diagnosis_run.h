@@ -5,6 +5,7 @@
 // its parameter fitted with a bounded surrogate search → re-run and before/after. Every run is
 // a job on the JobRunner; the numbers are design/diagnosis.h.
 #include <atomic>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -29,6 +30,7 @@ struct Mechanism {
   double cost_factor = 1.0;  // run cost relative to the scenario (clumps: several spheres a body)
   std::function<void(Scenario&, double)> apply;
   double probe_other = std::numeric_limits<double>::quiet_NaN();  // a second probe on the other side (two-sided parameters)
+  bool discrete = false;     // only lo (off) or hi (on): a choice, not a fitted value (particle shape)
 };
 
 const std::vector<std::string>& mechanism_names();
@@ -39,6 +41,7 @@ std::vector<Mechanism> mechanism_library(const Scenario& scenario, std::vector<s
 struct DiagnosisOptions {
   int ensemble_seeds = 5;     // the noise band (issue: at least 5)
   int signature_seeds = 1;    // per candidate, paired with the first ensemble seeds
+  int confirm_candidates = 3; // the best of the screening, each re-run at its estimate to rank them by real runs
   int fit_evaluations = 2;    // surrogate steps of the fit, each with signature_seeds + 1 seeds
   int verify_seeds = 5;       // the fitted model's ensemble
   std::uint64_t first_seed = 1;
@@ -48,6 +51,7 @@ struct DiagnosisOptions {
   bool quick = false;         // ensemble of 3, ranking only, no fit runs
   int budget_runs = 0;        // 0: as the options above; else the most runs (scenario-run equivalents)
   std::vector<std::string> mechanisms;  // empty: the whole library
+  std::optional<std::filesystem::path> run_cache;  // a folder of runs shared between diagnoses (run_cache.h)
   std::function<void(const std::string&)> progress;
   const std::atomic<bool>* stop = nullptr;
 };
@@ -60,6 +64,10 @@ struct CandidateResult {
   design::SignatureFit fit;
   double parameter_estimate = 0.0;   // nominal + amplitude·(probe − nominal)
   double delta_chi2 = 0.0;           // chi²(none) − chi²(fit): 9 is a 3σ amplitude
+  // Confirmation: the candidate re-run at its estimate (clamped to the bounds), its misfit
+  // against the recording by the fit's χ² (features and force windows); unset when not confirmed.
+  std::optional<double> confirmed_value, confirmed_chi2;
+  int confirmed_seeds = 0;
   int rank = 0;
 };
 
@@ -94,6 +102,8 @@ struct DiagnosisResult {
   // Series on the common grid for the CSVs and the report.
   std::vector<double> t_s, recording_N, before_mean_N, after_mean_N;
   int runs = 0;                      // scenario runs made (cost-weighted)
+  int runs_reused = 0;               // runs found in the run cache instead (not in `runs`)
+  double chi2_nominal = 0.0;         // the fit's χ² of the scenario as it is
   double wall_s = 0.0;
   std::vector<std::string> notes, warnings;
 };

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <rampart/data/run_cache.h>
 #include <rampart/design/hand_check.h>
 
 namespace rampart::reports {
@@ -21,6 +22,6 @@ std::string hand_check_text(const design::HandCheckResult& result, const Provena
 
 // JSON numbers cannot be NaN or infinite: those become null.
 nlohmann::ordered_json json_number(double value);
-std::string fnv1a64_hex(std::string_view text);
+using data::fnv1a64_hex;  // the checksum of case and scenario files
 
 }  // namespace rampart::reports

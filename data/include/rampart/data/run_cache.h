@@ -1,0 +1,36 @@
+#pragma once
+// A folder of finished scenario runs, so that diagnoses of several recordings of one scenario —
+// or a diagnosis resumed after an interruption — share the runs that do not depend on the
+// recording (the ensemble and the signature runs). A run is found by a key naming everything
+// that decides it: the scenario text, the mechanism and value applied, the seed, the thread
+// count (results are bit-identical only for the same count) and the build. The build tag is
+// the running executable's size and modification time, so a rebuilt Rampart never reuses the
+// runs of another build.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <rampart/design/run_record.h>
+
+namespace rampart::data {
+
+// FNV-1a 64 of a text, as 16 hex digits (the checksum of scenario and case files in outputs).
+std::string fnv1a64_hex(std::string_view text);
+
+class RunCache {
+ public:
+  explicit RunCache(std::filesystem::path dir);
+  // The cached record under this key, if one was stored (the key is kept in the file and
+  // compared, so a hash collision is a miss, not a wrong run).
+  std::optional<design::RunRecord> load(const std::string& key) const;
+  void store(const std::string& key, const design::RunRecord& record) const;
+  const std::filesystem::path& dir() const { return dir_; }
+  // Size and modification time of the running executable ("unknown" where it cannot be read).
+  static std::string build_tag();
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace rampart::data

@@ -1,0 +1,134 @@
+#include <rampart/data/run_cache.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <rampart/data/atomic_file.h>
+#include <rampart/engine/error.h>
+
+namespace rampart::data {
+
+std::string fnv1a64_hex(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+namespace {
+
+using json = nlohmann::json;
+
+// JSON has no NaN: a probe sample without particles is stored as null and read back as NaN.
+json series(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(std::isfinite(x) ? json(x) : json(nullptr));
+  return a;
+}
+
+std::vector<double> series(const json& a) {
+  std::vector<double> v;
+  v.reserve(a.size());
+  for (const auto& x : a) v.push_back(x.is_null() ? std::numeric_limits<double>::quiet_NaN() : x.get<double>());
+  return v;
+}
+
+json optional_number(const std::optional<double>& v) { return v && std::isfinite(*v) ? json(*v) : json(nullptr); }
+
+std::optional<double> optional_number(const json& j) {
+  if (j.is_null()) return std::nullopt;
+  return j.get<double>();
+}
+
+}  // namespace
+
+RunCache::RunCache(std::filesystem::path dir) : dir_(std::move(dir)) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw InputError(fmt::format("run cache {}: cannot create the folder: {}", dir_.string(), ec.message()));
+}
+
+std::string RunCache::build_tag() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "unknown";
+  const auto size = std::filesystem::file_size(exe, ec);
+  if (ec) return "unknown";
+  const auto mtime = std::filesystem::last_write_time(exe, ec);
+  if (ec) return "unknown";
+  return fmt::format("{} bytes, mtime {}", size, mtime.time_since_epoch().count());
+}
+
+std::optional<design::RunRecord> RunCache::load(const std::string& key) const {
+  const auto path = dir_ / (fnv1a64_hex(key) + ".json");
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception&) {
+    return std::nullopt;  // written by an interrupted run of an older build: run again
+  }
+  if (j.value("key", std::string()) != key) return std::nullopt;
+  design::RunRecord r;
+  const auto& f = j.at("force");
+  r.force.t_s = series(f.at("t_s"));
+  r.force.total_N = series(f.at("total_N"));
+  for (const auto& c : f.at("cell_N")) r.force.cell_N.push_back(series(c));
+  r.force.cell_height_m = series(f.at("cell_height_m"));
+  for (const auto& p : j.at("probes")) {
+    design::ProbeRecord pr;
+    pr.name = p.at("name").get<std::string>();
+    pr.length_m = p.at("length_m").get<double>();
+    pr.t_s = series(p.at("t_s"));
+    pr.v_mps = series(p.at("v_mps"));
+    pr.h_flow_m = series(p.at("h_flow_m"));
+    pr.n_particles = series(p.at("n_particles"));
+    pr.mass_kg = series(p.at("mass_kg"));
+    r.probes.push_back(std::move(pr));
+  }
+  r.h_deposit_m = optional_number(j.at("h_deposit_m"));
+  r.m_retained_kg = optional_number(j.at("m_retained_kg"));
+  r.deposit_bulk_density_kg_per_m3 = optional_number(j.at("deposit_bulk_density_kg_per_m3"));
+  r.slope_deg = j.at("slope_deg").get<double>();
+  r.g_mps2 = j.at("g_mps2").get<double>();
+  r.barrier_width_m = j.at("barrier_width_m").get<double>();
+  return r;
+}
+
+void RunCache::store(const std::string& key, const design::RunRecord& r) const {
+  json cells = json::array();
+  for (const auto& c : r.force.cell_N) cells.push_back(series(c));
+  json probes = json::array();
+  for (const auto& p : r.probes) {
+    probes.push_back({{"name", p.name},
+                      {"length_m", p.length_m},
+                      {"t_s", series(p.t_s)},
+                      {"v_mps", series(p.v_mps)},
+                      {"h_flow_m", series(p.h_flow_m)},
+                      {"n_particles", series(p.n_particles)},
+                      {"mass_kg", series(p.mass_kg)}});
+  }
+  const json j = {{"key", key},
+                  {"force",
+                   {{"t_s", series(r.force.t_s)},
+                    {"total_N", series(r.force.total_N)},
+                    {"cell_N", cells},
+                    {"cell_height_m", series(r.force.cell_height_m)}}},
+                  {"probes", probes},
+                  {"h_deposit_m", optional_number(r.h_deposit_m)},
+                  {"m_retained_kg", optional_number(r.m_retained_kg)},
+                  {"deposit_bulk_density_kg_per_m3", optional_number(r.deposit_bulk_density_kg_per_m3)},
+                  {"slope_deg", r.slope_deg},
+                  {"g_mps2", r.g_mps2},
+                  {"barrier_width_m", r.barrier_width_m}};
+  write_file_atomically(dir_ / (fnv1a64_hex(key) + ".json"), j.dump());
+}
+
+}  // namespace rampart::data

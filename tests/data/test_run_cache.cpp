@@ -1,0 +1,51 @@
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include <doctest/doctest.h>
+#include <rampart/data/run_cache.h>
+
+using namespace rampart;
+namespace fs = std::filesystem;
+
+TEST_CASE("the run cache gives back the record stored under a key, bit for bit, and nothing under another key") {
+  const auto dir = fs::temp_directory_path() / "rampart-run-cache-test";
+  fs::remove_all(dir);
+  const data::RunCache cache(dir);
+  design::RunRecord r;
+  r.force.t_s = {0.001, 0.002, 0.003};
+  r.force.total_N = {0.1, 1.0 / 3.0, 2.5e-17};
+  r.force.cell_N = {{0.05, 0.2, 0.0}, {0.05, 1.0 / 3.0 - 0.2, 2.5e-17}};
+  r.force.cell_height_m = {0.01, 0.03};
+  design::ProbeRecord p;
+  p.name = "approach";
+  p.length_m = 0.1;
+  p.t_s = {0.001, 0.002};
+  p.v_mps = {std::numeric_limits<double>::quiet_NaN(), 1.25};  // no particles in the first sample
+  p.h_flow_m = {0.0, 0.0123456789012345};
+  p.n_particles = {0, 17};
+  p.mass_kg = {0.0, 0.0042};
+  r.probes.push_back(p);
+  r.h_deposit_m = 0.0421;
+  r.slope_deg = 35.0;
+  r.barrier_width_m = 0.2;
+  cache.store("build x | scenario 1 | as given | seed 1 | threads 1", r);
+
+  CHECK_FALSE(cache.load("build x | scenario 1 | as given | seed 2 | threads 1"));
+  const auto back = cache.load("build x | scenario 1 | as given | seed 1 | threads 1");
+  REQUIRE(back);
+  CHECK(back->force.t_s == r.force.t_s);
+  CHECK(back->force.total_N == r.force.total_N);  // exact: doubles round-trip through the JSON
+  CHECK(back->force.cell_N == r.force.cell_N);
+  CHECK(back->force.cell_height_m == r.force.cell_height_m);
+  REQUIRE(back->probes.size() == 1);
+  CHECK(std::isnan(back->probes[0].v_mps[0]));
+  CHECK(back->probes[0].v_mps[1] == 1.25);
+  CHECK(back->probes[0].h_flow_m == p.h_flow_m);
+  CHECK(back->probes[0].name == "approach");
+  CHECK(back->h_deposit_m == r.h_deposit_m);
+  CHECK_FALSE(back->m_retained_kg);
+  CHECK(back->slope_deg == 35.0);
+  CHECK(data::RunCache::build_tag() != "unknown");
+  fs::remove_all(dir);
+}
