@@ -35,7 +35,7 @@ std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
   add_optional(*sub, "--seeds", o->seeds, "Seeds of the noise-band ensemble and of the verification (default 5)");
   add_optional(*sub, "--mechanisms", o->mechanisms, "Comma-separated candidates (default all): rolling_resistance, sidewall_friction, …");
   add_optional(*sub, "--run-cache", o->run_cache, "Folder of finished runs shared between diagnoses of one scenario (reused only by the "
-                                                  "same build, seed and thread count)");
+                                                  "same build)");
   sub->add_option("--threads", o->threads, "Cores for the runs (0: all); results do not depend on it")->check(CLI::Range(0, 1024));
   sub->add_flag("--quick", o->quick, "A first answer: 3 seeds, candidates ranked, no fit runs");
   sub->add_flag("--quiet", o->quiet, "No progress line");
@@ -95,6 +95,12 @@ int run_diagnose(const DiagnoseOptions& o) {
     }
     std::printf("chi2 of the scenario as it is (fit measure): %s\n", reports::num(r.chi2_nominal).c_str());
     std::printf("%s", c.str().c_str());
+  }
+  if (r.pair_trial) {
+    const auto& t = *r.pair_trial;
+    std::printf("pair: %s %s = %s with %s %s (chi2 %s against %s alone)\n", t.mechanism.c_str(), t.parameter.c_str(),
+                reports::num(t.value).c_str(), r.selected ? r.selected->mechanism.c_str() : "-", t.kept ? "kept" : "not kept",
+                reports::num(t.chi2_pair).c_str(), reports::num(t.chi2_single).c_str());
   }
   std::printf("RMSE of F_total: before %.3g N, floor %.3g N%s\nverdict: %s\n%s\n", r.rmse_before_N, r.rmse_floor_N,
               r.rmse_after_N ? fmt::format(", after {:.3g} N", *r.rmse_after_N).c_str() : "", r.verdict.c_str(), r.summary.c_str());

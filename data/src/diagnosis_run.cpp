@@ -208,7 +208,7 @@ struct RunSet {
 };
 
 // One run of the diagnosis: the scenario with a mechanism applied, a seed, and the label that
-// names the change (the run cache's key with the scenario text, seed, threads and build).
+// names the change (the run cache's key with the scenario text, seed and build).
 struct RunJob {
   Scenario scenario;
   std::uint64_t seed = 1;
@@ -237,8 +237,8 @@ struct Runner {
     for (std::size_t k = 0; k < jobs_in.size(); ++k) {
       jobs.push_back({fmt::format("{} {}", phase, k), [&, k](int threads) {
                         const auto& in = jobs_in[k];
-                        const std::string key = fmt::format("build {} | scenario {} | {} | seed {} | threads {}", build, scenario_hash,
-                                                            in.label, in.seed, threads);
+                        // No thread count: the engine's results do not depend on it (docs/engine.md).
+                        const std::string key = fmt::format("build {} | scenario {} | {} | seed {}", build, scenario_hash, in.label, in.seed);
                         std::optional<design::RunRecord> rec;
                         if (cache) rec = cache->load(key);
                         const bool hit = rec.has_value();
@@ -327,12 +327,13 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     double n = o.ensemble_seeds;
     double worst = 1.0;
     for (const auto& m : lib) n += m.cost_factor * o.signature_seeds, worst = std::max(worst, m.cost_factor);
-    n += worst * ((o.confirm_candidates + o.fit_evaluations) * (o.signature_seeds + 1) + o.verify_seeds);
+    n += worst * ((o.confirm_candidates + o.fit_evaluations) * (o.signature_seeds + 1) + o.verify_seeds * (o.try_pairs ? 2 : 1));
     return static_cast<int>(std::ceil(n));
   };
   if (o.budget_runs > 0) {
-    while (planned() > o.budget_runs && (o.fit_evaluations > 1 || o.verify_seeds > 3 || o.confirm_candidates > 1)) {
-      if (o.verify_seeds > 3) --o.verify_seeds;
+    while (planned() > o.budget_runs && (o.try_pairs || o.fit_evaluations > 1 || o.verify_seeds > 3 || o.confirm_candidates > 1)) {
+      if (o.try_pairs) o.try_pairs = false;
+      else if (o.verify_seeds > 3) --o.verify_seeds;
       else if (o.fit_evaluations > 1) --o.fit_evaluations;
       else --o.confirm_candidates;
     }
@@ -791,6 +792,74 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     out.summary = fmt::format("Where: {}. {}. {}, from the signatures and probe runs only (quick).", where_text(), what, fitted);
     return finish();
   }
+  // 5. A pair, only when the fitted mechanism alone leaves features outside the band: the second
+  // is the candidate whose signature best explains what is left (the residual in the before
+  // comparison's σ, the signature learnt about the scenario as it is: superposition assumed),
+  // at least a 3σ effect; it is run with the first at its fitted value and kept only if the
+  // pair's χ² beats the single mechanism's by the 3σ margin plus two for its parameter.
+  const auto residual_features = [&] {
+    bool any = false;
+    for (const auto& d : out.after) any = any || d.significant;
+    return any;
+  };
+  if (o.try_pairs && o.verify_seeds >= 2 && residual_features()) {
+    std::vector<double> dz_after;
+    for (std::size_t i = 0; i < out.after.size(); ++i) {
+      const double pred = out.after[i].predicted;
+      dz_after.push_back(sigma[i] > 0.0 && std::isfinite(pred) && std::isfinite(rec_features[i].value)
+                             ? (rec_features[i].value - pred) / sigma[i]
+                             : nan);
+    }
+    std::optional<std::size_t> second;
+    design::SignatureFit second_fit;
+    for (std::size_t r = 0; r < out.candidates.size(); ++r) {
+      const auto& c = out.candidates[r];
+      if (c.mechanism == best.name) continue;
+      const auto& mech = lib[order[r]];
+      const double step = c.probe - c.nominal;
+      const double a_max = mech.discrete ? 1.0 : std::min(max_signature_extrapolation, ((step > 0 ? c.hi : c.lo) - c.nominal) / step);
+      const auto f = design::fit_signature(dz_after, c.signature_z, 0.0, a_max, 1);
+      if (mech.discrete && f.amplitude < 0.5) continue;
+      if (f.chi2_none - f.chi2 >= 9.0 && (!second || f.aic < second_fit.aic)) second = r, second_fit = f;
+    }
+    if (second) {
+      const auto& c2 = out.candidates[*second];
+      const Mechanism& m2 = lib[order[*second]];
+      const double step = c2.probe - c2.nominal;
+      const double v2 = m2.discrete ? c2.probe : std::clamp(c2.nominal + second_fit.amplitude * step, m2.lo, m2.hi);
+      run.phase = "pair";
+      std::vector<RunJob> pj;
+      for (int k = 0; k < o.verify_seeds; ++k) {
+        Scenario s = sc;
+        best.apply(s, sel.value);
+        m2.apply(s, v2);
+        pj.push_back({std::move(s), o.first_seed + static_cast<std::uint64_t>(k),
+                      fmt::format("{} [{}] {} = {:.17g} + {} [{}] {} = {:.17g}", best.name, best.what, best.parameter, sel.value, m2.name,
+                                  m2.what, m2.parameter, v2)});
+      }
+      const RunSet pr = run.run(pj, std::max(best.cost_factor, m2.cost_factor));
+      DiagnosisResult::PairTrial trial;
+      trial.mechanism = m2.name, trial.parameter = m2.parameter, trial.value = v2;
+      trial.chi2_pair = chi2_at(Point{v2, pr.features, pr.totals});
+      trial.chi2_single = chi2_at(Point{sel.value, after_features, after_totals});
+      trial.kept = trial.chi2_pair + 2.0 < trial.chi2_single - 9.0;
+      if (trial.kept) {
+        DiagnosisResult::Selected p2;
+        p2.mechanism = m2.name, p2.parameter = m2.parameter, p2.unit = m2.unit, p2.value = v2;
+        const double d = m2.discrete ? 0.0 : second_fit.amplitude_sd * std::abs(step);
+        p2.lo = std::max(m2.lo, v2 - d), p2.hi = std::min(m2.hi, v2 + d);
+        out.paired = p2;
+        after_features = pr.features, after_totals = pr.totals;
+        out.after = design::compare_features(rec_features, design::feature_stats(after_features), sens, o.z_threshold);
+      } else {
+        out.notes.push_back(fmt::format("pair tried: {} with {} = {:.4g} gave χ² {:.4g} against {:.4g} for {} alone; not kept",
+                                        best.name, m2.parameter, v2, trial.chi2_pair, trial.chi2_single, best.name));
+      }
+      out.pair_trial = trial;
+    } else {
+      out.notes.push_back("pair: features remain outside the band, but no second candidate's signature explains them (Δχ² < 9)");
+    }
+  }
   const auto mean_after = design::mean_series(after_totals);
   out.after_mean_N.assign(mean_after.begin(), mean_after.begin() + static_cast<std::ptrdiff_t>(std::min(n, mean_after.size())));
   out.rmse_after_N = design::rmse(out.recording_N, out.after_mean_N);
@@ -809,13 +878,14 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   out.summary = fmt::format(
       "Where: {}. {}. {}. Fit: the RMSE of the total force against the recording went from {:.3g} N to {:.3g} N with a floor of {:.3g} "
       "N, {} of the misfit above the floor removed{}; features still outside {:g}σ: {}.",
-      where_text(), what, fitted, out.rmse_before_N, *out.rmse_after_N, out.rmse_floor_N,
+      where_text(), what,
+      out.paired ? fmt::format("{}. With it, as a pair: {} ({} = {:.4g} {}, interval {:.4g}–{:.4g}, the signature's estimate)", fitted,
+                               out.paired->mechanism, out.paired->parameter, out.paired->value, out.paired->unit, out.paired->lo, out.paired->hi)
+                 : fitted,
+      out.rmse_before_N, *out.rmse_after_N, out.rmse_floor_N,
       out.improvement ? fmt::format("{:.0f} %", 100.0 * *out.improvement) : std::string("none"),
       out.improvement_significant ? " (significant)" : " (not significant)", o.z_threshold,
       out.unexplained_features.empty() ? std::string("none") : fmt::format("{}", fmt::join(out.unexplained_features, ", ")));
-  if (!out.unexplained_features.empty()) {
-    out.notes.push_back("a pair of mechanisms (the best with the next) is not tried yet: features remain outside the band");
-  }
   return finish();
 }
 

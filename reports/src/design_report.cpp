@@ -899,7 +899,10 @@ ReportOutput diagnosis_report(const json& j, const std::filesystem::path& result
     for (const auto& e : j["selected"]["evaluations"]) {
       st.rows.push_back({num(g(e, "value")), num(g(e, "chi2")), num(g(e, "rmse_N")), std::to_string(e.value("seeds", 0))});
     }
-    d.blocks.push_back(table_block(st, "The fit of " + j["selected"].value("mechanism", std::string())));
+    const auto& sm = j["selected"]["mechanism"];
+    const std::string name = sm.is_array() ? fmt::format("{} (with {} as a pair: not refitted)", sm[0].get<std::string>(), sm[1].get<std::string>())
+                                           : sm.get<std::string>();
+    d.blocks.push_back(table_block(st, "The fit of " + name));
   }
   if (!j["warnings"].empty() || !j["notes"].empty()) {
     std::vector<std::string> nts;

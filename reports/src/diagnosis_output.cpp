@@ -95,11 +95,27 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
     for (const auto& e : s.evaluations) {
       ev.push_back({{"value", e.value}, {"chi2", json_number(e.chi2)}, {"rmse_N", json_number(e.rmse_N)}, {"seeds", e.seeds}});
     }
-    j["selected"] = {{"mechanism", s.mechanism},
-                     {"parameters", {{s.parameter, {{"value", s.value}, {"unit", s.unit}, {"interval", {s.lo, s.hi}}}}}},
-                     {"evaluations", ev}};
+    const auto param = [](const data::DiagnosisResult::Selected& x) {
+      return ordered_json{{"value", x.value}, {"unit", x.unit}, {"interval", {x.lo, x.hi}}};
+    };
+    if (r.paired) {
+      // A pair: the mechanism is the list of two names, each parameter keyed mechanism.parameter.
+      const auto& p2 = *r.paired;
+      j["selected"] = {{"mechanism", {s.mechanism, p2.mechanism}},
+                       {"parameters", {{s.mechanism + "." + s.parameter, param(s)}, {p2.mechanism + "." + p2.parameter, param(p2)}}},
+                       {"evaluations", ev}};
+    } else {
+      j["selected"] = {{"mechanism", s.mechanism}, {"parameters", {{s.parameter, param(s)}}}, {"evaluations", ev}};
+    }
   } else {
     j["selected"] = nullptr;
+  }
+  if (r.pair_trial) {
+    const auto& t = *r.pair_trial;
+    j["pair_trial"] = {{"mechanism", t.mechanism}, {"parameter", t.parameter}, {"value", t.value}, {"chi2_pair", json_number(t.chi2_pair)},
+                       {"chi2_single", json_number(t.chi2_single)}, {"kept", t.kept}};
+  } else {
+    j["pair_trial"] = nullptr;
   }
   j["after"] = deviations_json(r.after);
   j["unexplained_features"] = r.unexplained_features;

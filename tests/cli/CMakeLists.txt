@@ -157,6 +157,16 @@ rampart_cli_test(diagnose-concealed-rolling 0 "rank +mechanism.*1 +rolling_resis
 rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet)
 set_tests_properties(cli:diagnose-concealed-rolling cli:diagnose-control PROPERTIES FIXTURES_REQUIRED diag_recordings)
+# A pair: rolling resistance and a basal friction of 0.8 (for 0.4) concealed together. Rolling
+# resistance alone leaves features outside the band, so a second mechanism is tried with it and
+# kept. In this 4 cm flume of 300 grains the second is named sidewall_friction, whose signature
+# is alike (docs/validation-notes.md): the test holds the pair step's working, not its naming.
+set(tiny_rolling_basal ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-rolling-basal.toml)
+rampart_cli_test(diagnose-make-pair-recording 0 "tiny-rolling-basal: done \\(seed 77" ARGS simulate ${tiny_rolling_basal} --seed 77 --out diag-rec-pair --threads 1 --quiet)
+rampart_cli_test(diagnose-pair 0 "1 +rolling_resistance .*pair: [a-z_]+ friction = [0-9.]+ with rolling_resistance kept.*verdict: explained"
+  PRESENT diag-pair/diagnosis.json ARGS diagnose ${tiny} diag-rec-pair/force.csv --probe diag-rec-pair/probe-upstream.csv --out diag-pair
+  --threads 2 --quiet --run-cache diag-cache)
+set_tests_properties(cli:diagnose-pair PROPERTIES DEPENDS "cli:diagnose-make-pair-recording;cli:diagnose-concealed-rolling")
 rampart_cli_test(diagnose-bad-mechanism 2 "--mechanisms rolling: unknown mechanism; allowed: rolling_resistance" 
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --mechanisms rolling)
 rampart_cli_test(diagnose-nonmonotonic 2 "recording-backwards.csv:4:1: t_s 0.002 after 0.003: time must increase strictly"

@@ -29,10 +29,10 @@ TEST_CASE("the run cache gives back the record stored under a key, bit for bit, 
   r.h_deposit_m = 0.0421;
   r.slope_deg = 35.0;
   r.barrier_width_m = 0.2;
-  cache.store("build x | scenario 1 | as given | seed 1 | threads 1", r);
+  cache.store("build x | scenario 1 | as given | seed 1", r);
 
-  CHECK_FALSE(cache.load("build x | scenario 1 | as given | seed 2 | threads 1"));
-  const auto back = cache.load("build x | scenario 1 | as given | seed 1 | threads 1");
+  CHECK_FALSE(cache.load("build x | scenario 1 | as given | seed 2"));
+  const auto back = cache.load("build x | scenario 1 | as given | seed 1");
   REQUIRE(back);
   CHECK(back->force.t_s == r.force.t_s);
   CHECK(back->force.total_N == r.force.total_N);  // exact: doubles round-trip through the JSON

@@ -44,6 +44,7 @@ struct DiagnosisOptions {
   int confirm_candidates = 3; // the best of the screening, each re-run at its estimate to rank them by real runs
   int fit_evaluations = 2;    // surrogate steps of the fit, each with signature_seeds + 1 seeds
   int verify_seeds = 5;       // the fitted model's ensemble
+  bool try_pairs = true;      // a second mechanism when the first leaves features outside the band (verify_seeds runs)
   std::uint64_t first_seed = 1;
   double z_threshold = 3.0;   // a feature deviates when |z| ≥ this
   double window_s = 0.1;      // residual windows
@@ -94,6 +95,17 @@ struct DiagnosisResult {
     std::vector<FitPoint> evaluations;
   };
   std::optional<Selected> selected;
+  // The second of a pair, kept when the fitted mechanism alone left features outside the band
+  // and the pair's runs beat it (its value is the signature's estimate about the scenario, not
+  // refitted; its interval the signature amplitude's ±1 s.d.).
+  std::optional<Selected> paired;
+  struct PairTrial {
+    std::string mechanism, parameter;
+    double value = 0.0;
+    double chi2_pair = 0.0, chi2_single = 0.0;  // the fit's χ², verify_seeds seeds each
+    bool kept = false;
+  };
+  std::optional<PairTrial> pair_trial;
   std::string verdict;               // no-significant-mismatch | explained | unexplained
   std::optional<double> improvement; // share of the misfit above the floor removed
   bool improvement_significant = false;

@@ -2,10 +2,10 @@
 // A folder of finished scenario runs, so that diagnoses of several recordings of one scenario —
 // or a diagnosis resumed after an interruption — share the runs that do not depend on the
 // recording (the ensemble and the signature runs). A run is found by a key naming everything
-// that decides it: the scenario text, the mechanism and value applied, the seed, the thread
-// count (results are bit-identical only for the same count) and the build. The build tag is
-// the running executable's size and modification time, so a rebuilt Rampart never reuses the
-// runs of another build.
+// that decides it: the scenario text, the mechanism and value applied, the seed and the build
+// (not the thread count, on which the engine's results do not depend). The build tag is the
+// running executable's size and modification time, so a rebuilt Rampart never reuses the runs
+// of another build.
 #include <filesystem>
 #include <optional>
 #include <string>
