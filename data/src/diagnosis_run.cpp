@@ -213,6 +213,7 @@ struct RunJob {
   Scenario scenario;
   std::uint64_t seed = 1;
   std::string label;
+  double cost = 1.0;  // relative to the scenario's own run (the mechanism's cost factor)
 };
 
 struct Runner {
@@ -259,7 +260,8 @@ struct Runner {
                           const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                           options.progress(fmt::format("diagnose: {} {}/{} runs, {:.0f} s", phase, done, jobs_in.size(), w));
                         }
-                      }});
+                      },
+                      jobs_in[k].cost});
     }
     runner.run_all(jobs);
     runs += static_cast<int>(std::ceil(cost * static_cast<double>(jobs_in.size() - hits)));
@@ -499,7 +501,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         const auto& mech = lib[q.mechanism];
         mech.apply(s, q.value);
         batch.push_back({std::move(s), o.first_seed + static_cast<std::uint64_t>(k),
-                         fmt::format("{} [{}] {} = {:.17g}", mech.name, mech.what, mech.parameter, q.value)});
+                         fmt::format("{} [{}] {} = {:.17g}", mech.name, mech.what, mech.parameter, q.value), mech.cost_factor});
         where.push_back({q.mechanism, i});
         cost += mech.cost_factor;
       }
@@ -756,6 +758,21 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     sel.value = q.vertex;
     const double d = std::sqrt(std::max(1.0, q.minimum / nu) / q.a);
     sel.lo = std::max(best.lo, q.vertex - d), sel.hi = std::min(best.hi, q.vertex + d);
+    // An evaluated value within half the interval of the vertex is as good a fit as the data
+    // can tell: it is taken, and its runs count towards the verification.
+    const Point* near = nullptr;
+    for (const auto& p : pts) {
+      if (static_cast<int>(p.features.size()) > o.signature_seeds && std::abs(p.p - q.vertex) <= 0.5 * d &&
+          (!near || std::abs(p.p - q.vertex) < std::abs(near->p - q.vertex))) {
+        near = &p;
+      }
+    }
+    if (near && !same_value(near->p, best.nominal)) {
+      out.notes.push_back(fmt::format("the fitted value is the evaluated {:.4g}, within half the interval of the parabola's vertex at "
+                                      "{:.4g}: its runs are reused",
+                                      near->p, q.vertex));
+      sel.value = near->p;
+    }
   } else {
     sel.value = pts[ib].p;
     sel.lo = std::max(best.lo, pc.front().first), sel.hi = std::min(best.hi, pc.back().first);
@@ -835,7 +852,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         m2.apply(s, v2);
         pj.push_back({std::move(s), o.first_seed + static_cast<std::uint64_t>(k),
                       fmt::format("{} [{}] {} = {:.17g} + {} [{}] {} = {:.17g}", best.name, best.what, best.parameter, sel.value, m2.name,
-                                  m2.what, m2.parameter, v2)});
+                                  m2.what, m2.parameter, v2),
+                      std::max(best.cost_factor, m2.cost_factor)});
       }
       const RunSet pr = run.run(pj, std::max(best.cost_factor, m2.cost_factor));
       DiagnosisResult::PairTrial trial;

@@ -20,6 +20,9 @@ void LocalJobRunner::run_all(const std::vector<Job>& jobs) {
   if (jobs.empty()) return;
   const int threads = threads_per_job(jobs.size());
   const std::size_t workers = std::min<std::size_t>(jobs.size(), static_cast<std::size_t>(cores_));
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobs[a].cost > jobs[b].cost; });
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr first_error;
@@ -28,7 +31,7 @@ void LocalJobRunner::run_all(const std::vector<Job>& jobs) {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       if (failed) return;  // a failed job ends the batch: its result is needed
       try {
-        jobs[i].run(threads);
+        jobs[order[i]].run(threads);
       } catch (...) {
         std::lock_guard lock(error_mutex);
         if (!first_error) first_error = std::current_exception();

@@ -4,6 +4,8 @@
 // (or jobs), each with its share of threads. A cluster runner can implement the same
 // interface later. A job's result depends only on its own inputs and its thread count, which
 // is fixed before any job starts, so the order in which jobs finish never changes a result.
+// Jobs start costliest first (longest-processing-time order), so one long job does not run
+// alone on one core at the end of a batch while the others idle.
 #include <functional>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@ namespace rampart::data {
 struct Job {
   std::string name;
   std::function<void(int threads)> run;  // threads: the OpenMP threads this job may use
+  double cost = 1.0;                     // relative run time: the costliest start first
 };
 
 class JobRunner {
