@@ -11,6 +11,7 @@ endif()
 option(RAMPART_BUILD_TESTS "Build the doctest suite and the CLI checks" ${PROJECT_IS_TOP_LEVEL})
 option(RAMPART_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(RAMPART_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(RAMPART_LONG_TESTS "Add the hour-long acceptance tests on the LIGGGHTS recordings (ctest -L long)" OFF)
 
 include(cmake/RampartTarget.cmake)
 

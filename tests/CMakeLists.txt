@@ -37,3 +37,6 @@ target_compile_definitions(rampart_tests PRIVATE RAMPART_SOURCE_DIR="${PROJECT_S
 doctest_discover_tests(rampart_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 add_subdirectory(cli)
+if(RAMPART_LONG_TESTS)
+  add_subdirectory(long)
+endif()
