@@ -129,10 +129,28 @@ void Simulation::State::compute_forces() {
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t blk = 0; blk < particle_blocks; ++blk) {
       const std::size_t begin = blk * block_size, end = std::min(n, begin + block_size);
+      Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+      double r_max = 0.0;
+      for (std::size_t i = begin; i < end; ++i) {
+        lo = {std::min(lo.x, p.x[i]), std::min(lo.y, p.y[i]), std::min(lo.z, p.z[i])};
+        hi = {std::max(hi.x, p.x[i]), std::max(hi.y, p.y[i]), std::max(hi.z, p.z[i])};
+        r_max = std::max(r_max, p.r[i]);
+      }
       for (std::size_t w = 0; w < walls.size(); ++w) {
         WallState& wall = walls[w];
         if (!wall.active) continue;
         const int ws = wall.model.history_stride();
+        if (!wall_may_touch(wall.g, lo, hi, r_max)) {
+          // No particle of this block reaches the wall: only forget the histories of those
+          // that touched it in the last step, as the full test would.
+          for (std::size_t i = begin; i < end; ++i) {
+            if (wall.touching[i]) {
+              wall.touching[i] = 0;
+              for (int c = 0; c < ws; ++c) wall.history[i * ws + c] = 0.0;
+            }
+          }
+          continue;
+        }
         b.n = 0;
         b.dt = dt;
         b.wall = true;

@@ -104,6 +104,21 @@ WallGeometry make_geometry(const WallSpec& w) {
     fail("load cells are only for rectangles and meshes");
   }
   g.cells = w.load_cells;
+  const auto enclose = [&](const Vec3& q) {
+    g.lo = {std::min(g.lo.x, q.x), std::min(g.lo.y, q.y), std::min(g.lo.z, q.z)};
+    g.hi = {std::max(g.hi.x, q.x), std::max(g.hi.y, q.y), std::max(g.hi.z, q.z)};
+  };
+  g.lo = {1e300, 1e300, 1e300}, g.hi = {-1e300, -1e300, -1e300};
+  switch (w.shape) {
+    case WallShape::plane: break;
+    case WallShape::rectangle:
+      for (const Vec3& q : {g.p, g.p + w.edge_u, g.p + w.edge_v, g.p + w.edge_u + w.edge_v}) enclose(q);
+      break;
+    case WallShape::box: enclose(g.bmin), enclose(g.bmax); break;
+    case WallShape::mesh:
+      for (std::size_t t = 0; t < g.tmin.size(); ++t) enclose(g.tmin[t]), enclose(g.tmax[t]);
+      break;
+  }
   return g;
 }
 

@@ -17,6 +17,9 @@ struct WallGeometry {
   int cells = 1;
   // mesh: per triangle its first vertex, edges ab and ac, and bounding box.
   std::vector<Vec3> ta, tab, tac, tmin, tmax;
+  // Bounding box of a finite wall (rectangle, box, mesh), for skipping blocks of particles far
+  // from it; a plane is unbounded and tested by its signed distance.
+  Vec3 lo, hi;
 };
 
 struct WallState {

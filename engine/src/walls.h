@@ -34,6 +34,19 @@ inline Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& ab, co
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
+// Whether any sphere of radius ≤ r_max with its centre in the box [lo, hi] can touch the wall:
+// a conservative test that lets a block of particles far from a wall skip it whole.
+inline bool wall_may_touch(const WallGeometry& g, const Vec3& lo, const Vec3& hi, double r_max) {
+  if (g.shape == WallShape::plane) {
+    // The box's corner deepest along −n has the smallest signed distance.
+    const double d = ((g.n.x >= 0 ? lo.x : hi.x) - g.p.x) * g.n.x + ((g.n.y >= 0 ? lo.y : hi.y) - g.p.y) * g.n.y +
+                     ((g.n.z >= 0 ? lo.z : hi.z) - g.p.z) * g.n.z;
+    return d < r_max;
+  }
+  return !(hi.x + r_max < g.lo.x || lo.x - r_max > g.hi.x || hi.y + r_max < g.lo.y || lo.y - r_max > g.hi.y ||
+           hi.z + r_max < g.lo.z || lo.z - r_max > g.hi.z);
+}
+
 // The shape is a template parameter so the hot loop over particles is specialised per shape.
 template <WallShape shape>
 inline bool wall_contact_as(const WallGeometry& g, double cx, double cy, double cz, double r, WallHit& h) {

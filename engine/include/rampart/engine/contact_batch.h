@@ -7,7 +7,7 @@
 namespace rampart::engine {
 
 struct ContactBatch {
-  static constexpr std::size_t capacity = 512;
+  static constexpr std::size_t capacity = 128;
   std::size_t n = 0;
   double dt = 0.0;
   bool wall = false;            // contacts with a wall: body j has infinite radius and mass
