@@ -904,6 +904,14 @@ ReportOutput diagnosis_report(const json& j, const std::filesystem::path& result
                                            : sm.get<std::string>();
     d.blocks.push_back(table_block(st, "The fit of " + name));
   }
+  if (j.contains("pair_trial") && j["pair_trial"].is_object()) {
+    const auto& pt = j["pair_trial"];
+    d.blocks.push_back(bullets({fmt::format(
+        "A pair was tried because the fitted mechanism left features outside the band: {} {} = {} with it gave χ² {} against {} "
+        "alone; {}.",
+        pt.value("mechanism", std::string()), pt.value("parameter", std::string()), num(g(pt, "value")), num(g(pt, "chi2_pair")),
+        num(g(pt, "chi2_single")), pt.value("kept", false) ? "kept (3σ better, one parameter more)" : "not kept")}));
+  }
   if (!j["warnings"].empty() || !j["notes"].empty()) {
     std::vector<std::string> nts;
     for (const auto& x : j["warnings"]) nts.push_back("warning: " + x.get<std::string>());
