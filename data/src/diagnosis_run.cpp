@@ -610,7 +610,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       auto& c = out.candidates[r];
       if (c.delta_chi2 < 9.0) continue;
       const auto& mech = lib[order[r]];
-      const double x = std::clamp(c.parameter_estimate, mech.lo, mech.hi);
+      double x = std::clamp(c.parameter_estimate, mech.lo, mech.hi);
+      // An estimate within 1 % of the range of a value already run is that value: its seeds add up.
+      for (const auto& p : points[order[r]]) {
+        if (std::abs(p.p - x) < 0.01 * (mech.hi - mech.lo)) x = p.p;
+      }
       c.confirmed_value = x;
       rq.push_back({order[r], x, o.signature_seeds + 1});
       confirmed.push_back(r);
@@ -716,9 +720,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
           : (pc[i].first - lo > hi - pc[i].first)           ? 0.5 * (lo + pc[i].first)
                                                              : 0.5 * (pc[i].first + hi);
     } else {
-      // The best point is at an end of what has been run: step outward by the last spacing.
+      // The best point is at an end of what has been run: step outward by the last spacing, and
+      // by at least a tenth of the range (two points close together give no direction).
       const std::size_t j = i == 0 ? 1 : i - 1;
-      x = std::clamp(pc[i].first + (pc[i].first - pc[j].first), best.lo, best.hi);
+      const double spacing = pc[i].first - pc[j].first;
+      const double step = std::max(std::abs(spacing), 0.1 * (best.hi - best.lo));
+      x = std::clamp(pc[i].first + (spacing >= 0.0 ? step : -step), best.lo, best.hi);
     }
     for (const auto& [p, c] : pc) {
       if (std::abs(p - x) < tol) return std::nullopt;
@@ -747,8 +754,13 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // them, else the evaluated value with the smallest χ². Its interval: where the parabola stays
   // within Δχ² = max(1, χ²_min/ν) of its minimum (ν the features and windows less one; the
   // scaling widens the interval when the model does not reach the noise floor).
+  // The best evaluated value, among those run with more than one seed where there are any (a
+  // single seed's χ² is too noisy to choose by).
   std::size_t ib = 0;
+  bool multi = false;
+  for (std::size_t i = 1; i < pts.size(); ++i) multi = multi || pts[i].features.size() > 1;
   for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (multi && pts[i].features.size() < 2) continue;
     if (sel.evaluations[i].chi2 < sel.evaluations[ib].chi2) ib = i;
   }
   const auto pc = evaluated();
@@ -774,9 +786,15 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       sel.value = near->p;
     }
   } else {
+    // No parabola: the best evaluated value, its interval the evaluated neighbours on each side
+    // (the bound where it is the last one evaluated).
     sel.value = pts[ib].p;
-    sel.lo = std::max(best.lo, pc.front().first), sel.hi = std::min(best.hi, pc.back().first);
-    out.notes.push_back("the fitted value is the best evaluated one: no parabola with a minimum inside the evaluated values");
+    std::size_t k = 0;
+    while (k < pc.size() && !same_value(pc[k].first, sel.value)) ++k;
+    sel.lo = k > 0 ? pc[k - 1].first : best.lo;
+    sel.hi = k + 1 < pc.size() ? pc[k + 1].first : best.hi;
+    out.notes.push_back("the fitted value is the best evaluated one: no parabola with a minimum inside the evaluated values; its "
+                        "interval is the evaluated values beside it");
   }
   if (std::abs(sel.value - best.nominal) < tol) {
     out.warnings.push_back(fmt::format("the fit came back to the scenario's own value of {} ({}): the signature's direction did not hold "
