@@ -66,7 +66,15 @@ int run_diagnose(const DiagnoseOptions& o) {
     std::stringstream ss(*o.mechanisms);
     for (std::string m; std::getline(ss, m, ',');) opts.mechanisms.push_back(m);
   }
-  if (o.run_cache) opts.run_cache = std::filesystem::path(*o.run_cache);
+  if (o.run_cache) {
+    std::error_code ec;
+    std::filesystem::create_directories(*o.run_cache, ec);
+    if (ec || !std::filesystem::is_directory(*o.run_cache)) {
+      throw IoError(fmt::format("--run-cache {}: cannot create the folder{}; allowed: a folder that can be created and written",
+                                *o.run_cache, ec ? ": " + ec.message() : std::string()));
+    }
+    opts.run_cache = std::filesystem::path(*o.run_cache);
+  }
   const int cores = cores_to_use(o.threads);
   data::LocalJobRunner runner(cores);
   StopOnInterrupt interrupt;

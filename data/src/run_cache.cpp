@@ -51,7 +51,7 @@ std::optional<double> optional_number(const json& j) {
 RunCache::RunCache(std::filesystem::path dir) : dir_(std::move(dir)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
-  if (ec) throw InputError(fmt::format("run cache {}: cannot create the folder: {}", dir_.string(), ec.message()));
+  if (ec) throw IoError(fmt::format("run cache {}: cannot create the folder: {}", dir_.string(), ec.message()));
 }
 
 std::string RunCache::build_tag() {
