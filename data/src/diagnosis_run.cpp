@@ -228,11 +228,14 @@ struct Runner {
   std::string phase;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
 
-  RunSet run(const std::vector<RunJob>& jobs_in, double cost = 1.0) {
+  // `runs` counts scenario-run equivalents (each fresh run weighted by its cost), `reused` the
+  // cache hits.
+  RunSet run(const std::vector<RunJob>& jobs_in) {
     RunSet out;
     out.records.resize(jobs_in.size());
     std::mutex m;
     std::size_t done = 0, hits = 0;
+    double fresh_cost = 0.0;
     const std::string build = cache ? RunCache::build_tag() : std::string();
     std::vector<Job> jobs;
     for (std::size_t k = 0; k < jobs_in.size(); ++k) {
@@ -256,6 +259,7 @@ struct Runner {
                         out.records[k] = std::move(*rec);
                         ++done;
                         hits += hit ? 1 : 0;
+                        fresh_cost += hit ? 0.0 : in.cost;
                         if (options.progress) {
                           const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                           options.progress(fmt::format("diagnose: {} {}/{} runs, {:.0f} s", phase, done, jobs_in.size(), w));
@@ -264,7 +268,7 @@ struct Runner {
                       jobs_in[k].cost});
     }
     runner.run_all(jobs);
-    runs += static_cast<int>(std::ceil(cost * static_cast<double>(jobs_in.size() - hits)));
+    runs += static_cast<int>(std::ceil(fresh_cost - 1e-9));
     reused += static_cast<int>(hits);
     for (const auto& r : out.records) {
       out.features.push_back(design::extract_features(r, features));
@@ -449,9 +453,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (const auto& tot : ens.totals) var_t[t] += (tot[t] - out.before_mean_N[t]) * (tot[t] - out.before_mean_N[t]);
     var_t[t] /= static_cast<double>(ens.totals.size() - 1);
   }
-  const auto chi2_at = [&](const Point& p) {
-    const auto means = column_means(p.features);
-    const double k = static_cast<double>(p.features.size());
+  // `means` the features' means over k seeds, `series` the mean force history.
+  const auto chi2_of_means = [&](const std::vector<double>& means, const std::vector<double>& series, double k) {
     double s = 0.0;
     for (std::size_t i = 0; i < means.size(); ++i) {
       if (!std::isfinite(out.before[i].z) || !std::isfinite(means[i])) continue;
@@ -461,17 +464,19 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
       s += (rec_features[i].value - means[i]) * (rec_features[i].value - means[i]) / v;
     }
-    const auto m = design::mean_series(p.totals);
     for (double from = 0.0; from < out.t_s.back(); from += o.window_s) {
       double r2 = 0.0, b2 = 0.0;
-      for (std::size_t t = 0; t < std::min(n, m.size()); ++t) {
+      for (std::size_t t = 0; t < std::min(n, series.size()); ++t) {
         if (!(out.t_s[t] > from && out.t_s[t] <= from + o.window_s)) continue;
-        r2 += (out.recording_N[t] - m[t]) * (out.recording_N[t] - m[t]);
+        r2 += (out.recording_N[t] - series[t]) * (out.recording_N[t] - series[t]);
         b2 += var_t[t] * (1.0 + 1.0 / k) + out.noise_sd_N * out.noise_sd_N;
       }
       if (b2 > 0.0) s += r2 / b2;
     }
     return s;
+  };
+  const auto chi2_at = [&](const Point& p) {
+    return chi2_of_means(column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size()));
   };
   out.chi2_nominal = chi2_at(Point{0.0, ens.features, ens.totals});
 
@@ -488,7 +493,6 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   const auto ensure = [&](const std::vector<Request>& requests) {
     std::vector<RunJob> batch;
     std::vector<std::pair<std::size_t, std::size_t>> where;  // (mechanism, point) of each job
-    double cost = 0.0;
     for (const auto& q : requests) {
       auto& list = points[q.mechanism];
       std::size_t i = 0;
@@ -503,11 +507,10 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         batch.push_back({std::move(s), o.first_seed + static_cast<std::uint64_t>(k),
                          fmt::format("{} [{}] {} = {:.17g}", mech.name, mech.what, mech.parameter, q.value), mech.cost_factor});
         where.push_back({q.mechanism, i});
-        cost += mech.cost_factor;
       }
     }
     if (batch.empty()) return;
-    const RunSet r = run.run(batch, cost / static_cast<double>(batch.size()));
+    const RunSet r = run.run(batch);
     for (std::size_t j = 0; j < batch.size(); ++j) {
       auto& pt = points[where[j].first][where[j].second];
       pt.features.push_back(r.features[j]);
@@ -652,82 +655,44 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     return finish();
   }
 
-  // 3. Fit the best candidate's parameter: a bounded 1-D search on the χ² of the features
-  // against the recording, starting from every run made so far (the scenario's value, the
-  // probes, the confirmation); each step brackets the minimum with a parabola through the best
-  // point and its neighbours, or steps outward while χ² falls.
+  // 3. Fit the best candidate's parameter: a bounded 1-D search on the χ² of the features and
+  // the force history against the recording, starting from every run made so far (the
+  // scenario's value, the probes, the confirmation); each step runs the minimum of a surrogate
+  // interpolated between the values run, or steps outward while the misfit falls.
   const std::size_t best_index = order.front();
   const Mechanism& best = lib[best_index];
   const auto& cand = out.candidates.front();
   DiagnosisResult::Selected sel;
   sel.mechanism = best.name, sel.parameter = best.parameter, sel.unit = best.unit;
   const auto& pts = points[best_index];
-  // A least-squares parabola through the evaluated (value, χ²): noisy χ² from few seeds is
-  // smoothed rather than interpolated.
-  struct Parabola {
-    bool ok = false;
-    double vertex = 0.0, minimum = 0.0, a = 0.0;
-  };
-  const auto parabola = [](const std::vector<std::pair<double, double>>& pc) {
-    Parabola q;
-    if (pc.size() < 3) return q;
-    double S[5] = {0, 0, 0, 0, 0}, T[3] = {0, 0, 0};
-    for (const auto& [x, y] : pc) {
-      double xp = 1.0;
-      for (int k = 0; k < 5; ++k) {
-        S[k] += xp;
-        if (k < 3) T[k] += xp * y;
-        xp *= x;
+  // The fit's surrogate (design::interpolated_misfit): peer-02 showed why not a parabola through
+  // χ², which fell 80-fold from μ = 0 to 0.5 and rose sixfold to 1.0; the parabola's vertex lay
+  // at 0.75, between two values each ten times worse than 0.5.
+  const auto surrogate = [&] {
+    std::vector<design::Evaluation> ev;
+    for (const auto& p : pts) {
+      if (!p.features.empty()) {
+        ev.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size())});
       }
     }
-    // Normal equations for y = c + b·x + a·x², solved by Cramer's rule.
-    const double M[3][3] = {{S[0], S[1], S[2]}, {S[1], S[2], S[3]}, {S[2], S[3], S[4]}};
-    const auto det3 = [](const double m[3][3]) {
-      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    };
-    const double D = det3(M);
-    if (std::abs(D) < 1e-300) return q;
-    double Mb[3][3], Ma[3][3], Mc[3][3];
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) Mc[r][c] = Mb[r][c] = Ma[r][c] = M[r][c];
-      Mc[r][0] = T[r], Mb[r][1] = T[r], Ma[r][2] = T[r];
-    }
-    const double c0 = det3(Mc) / D, b = det3(Mb) / D, a = det3(Ma) / D;
-    if (!(a > 0.0)) return q;
-    q.ok = true, q.a = a, q.vertex = -b / (2.0 * a), q.minimum = c0 - b * b / (4.0 * a);
-    return q;
+    return design::interpolated_misfit(std::move(ev), chi2_of_means);
   };
   const double tol = 0.01 * (best.hi - best.lo);
-  const auto evaluated = [&] {
-    std::vector<std::pair<double, double>> pc;
-    for (const auto& p : pts) pc.push_back({p.p, chi2_at(p)});
-    std::sort(pc.begin(), pc.end());
-    return pc;
-  };
+  const double nu = std::max(1.0, static_cast<double>(out.before.size()) + out.t_s.back() / o.window_s - 1.0);
   const auto next_value = [&]() -> std::optional<double> {
-    const auto pc = evaluated();
-    std::size_t i = 0;
-    for (std::size_t k = 1; k < pc.size(); ++k) {
-      if (pc[k].second < pc[i].second) i = k;
+    const auto m = design::misfit_minimum(surrogate(), nu, best.lo, best.hi);
+    std::vector<double> xs;
+    for (const auto& p : pts) xs.push_back(p.p);
+    std::sort(xs.begin(), xs.end());
+    double x = m.value;
+    if (m.at_end && xs.size() >= 2) {
+      // The misfit falls towards an end of what has been run: step outward by the last spacing,
+      // and by at least a tenth of the range (two values close together give no direction).
+      const double end = m.at_low_end ? xs.front() : xs.back(), inner = m.at_low_end ? xs[1] : xs[xs.size() - 2];
+      const double step = std::max(std::abs(end - inner), 0.1 * (best.hi - best.lo));
+      x = std::clamp(end + (m.at_low_end ? -step : step), best.lo, best.hi);
     }
-    double x;
-    const auto q = parabola(pc);
-    if (i > 0 && i + 1 < pc.size()) {
-      // Bracketed: the parabola's vertex inside the bracket, else the middle of its larger half.
-      const double lo = pc[i - 1].first, hi = pc[i + 1].first;
-      x = q.ok && q.vertex > lo + tol && q.vertex < hi - tol ? q.vertex
-          : (pc[i].first - lo > hi - pc[i].first)           ? 0.5 * (lo + pc[i].first)
-                                                             : 0.5 * (pc[i].first + hi);
-    } else {
-      // The best point is at an end of what has been run: step outward by the last spacing, and
-      // by at least a tenth of the range (two points close together give no direction).
-      const std::size_t j = i == 0 ? 1 : i - 1;
-      const double spacing = pc[i].first - pc[j].first;
-      const double step = std::max(std::abs(spacing), 0.1 * (best.hi - best.lo));
-      x = std::clamp(pc[i].first + (spacing >= 0.0 ? step : -step), best.lo, best.hi);
-    }
-    for (const auto& [p, c] : pc) {
+    for (double p : xs) {
       if (std::abs(p - x) < tol) return std::nullopt;
     }
     return x;
@@ -750,51 +715,28 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     fp.seeds = static_cast<int>(p.features.size());
     sel.evaluations.push_back(fp);
   }
-  // The fitted value: the vertex of the parabola through the evaluations when it lies within
-  // them, else the evaluated value with the smallest χ². Its interval: where the parabola stays
-  // within Δχ² = max(1, χ²_min/ν) of its minimum (ν the features and windows less one; the
-  // scaling widens the interval when the model does not reach the noise floor).
-  // The best evaluated value, among those run with more than one seed where there are any (a
-  // single seed's χ² is too noisy to choose by).
-  std::size_t ib = 0;
-  bool multi = false;
-  for (std::size_t i = 1; i < pts.size(); ++i) multi = multi || pts[i].features.size() > 1;
-  for (std::size_t i = 1; i < pts.size(); ++i) {
-    if (multi && pts[i].features.size() < 2) continue;
-    if (sel.evaluations[i].chi2 < sel.evaluations[ib].chi2) ib = i;
+  // The fitted value: the surrogate's minimum, with its interval (design::misfit_minimum).
+  const auto fit = design::misfit_minimum(surrogate(), nu, best.lo, best.hi);
+  sel.value = fit.value, sel.lo = fit.lo, sel.hi = fit.hi;
+  if (fit.at_end) {
+    out.notes.push_back(fmt::format("the misfit still falls towards the last value run ({:.4g}): the fitted value is that value, its "
+                                    "interval open to the bound",
+                                    sel.value));
   }
-  const auto pc = evaluated();
-  const auto q = parabola(pc);
-  const double nu = std::max(1.0, static_cast<double>(out.before.size()) + out.t_s.back() / o.window_s - 1.0);
-  if (q.ok && q.vertex >= pc.front().first && q.vertex <= pc.back().first) {
-    sel.value = q.vertex;
-    const double d = std::sqrt(std::max(1.0, q.minimum / nu) / q.a);
-    sel.lo = std::max(best.lo, q.vertex - d), sel.hi = std::min(best.hi, q.vertex + d);
-    // An evaluated value within half the interval of the vertex is as good a fit as the data
-    // can tell: it is taken, and its runs count towards the verification.
-    const Point* near = nullptr;
-    for (const auto& p : pts) {
-      if (static_cast<int>(p.features.size()) > o.signature_seeds && std::abs(p.p - q.vertex) <= 0.5 * d &&
-          (!near || std::abs(p.p - q.vertex) < std::abs(near->p - q.vertex))) {
-        near = &p;
-      }
+  // An evaluated value within a quarter of the interval of the minimum is as good a fit as the
+  // data can tell: it is taken, and its runs count towards the verification.
+  const Point* near = nullptr;
+  for (const auto& p : pts) {
+    if (static_cast<int>(p.features.size()) > o.signature_seeds && std::abs(p.p - sel.value) <= 0.25 * (sel.hi - sel.lo) &&
+        (!near || std::abs(p.p - sel.value) < std::abs(near->p - sel.value))) {
+      near = &p;
     }
-    if (near && !same_value(near->p, best.nominal)) {
-      out.notes.push_back(fmt::format("the fitted value is the evaluated {:.4g}, within half the interval of the parabola's vertex at "
-                                      "{:.4g}: its runs are reused",
-                                      near->p, q.vertex));
-      sel.value = near->p;
-    }
-  } else {
-    // No parabola: the best evaluated value, its interval the evaluated neighbours on each side
-    // (the bound where it is the last one evaluated).
-    sel.value = pts[ib].p;
-    std::size_t k = 0;
-    while (k < pc.size() && !same_value(pc[k].first, sel.value)) ++k;
-    sel.lo = k > 0 ? pc[k - 1].first : best.lo;
-    sel.hi = k + 1 < pc.size() ? pc[k + 1].first : best.hi;
-    out.notes.push_back("the fitted value is the best evaluated one: no parabola with a minimum inside the evaluated values; its "
-                        "interval is the evaluated values beside it");
+  }
+  if (near && !same_value(near->p, sel.value) && !same_value(near->p, best.nominal)) {
+    out.notes.push_back(fmt::format("the fitted value is the evaluated {:.4g}, within a quarter of the interval of the surrogate's "
+                                    "minimum at {:.4g}: its runs are reused",
+                                    near->p, sel.value));
+    sel.value = near->p;
   }
   if (std::abs(sel.value - best.nominal) < tol) {
     out.warnings.push_back(fmt::format("the fit came back to the scenario's own value of {} ({}): the signature's direction did not hold "
@@ -873,7 +815,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                   m2.what, m2.parameter, v2),
                       std::max(best.cost_factor, m2.cost_factor)});
       }
-      const RunSet pr = run.run(pj, std::max(best.cost_factor, m2.cost_factor));
+      const RunSet pr = run.run(pj);
       DiagnosisResult::PairTrial trial;
       trial.mechanism = m2.name, trial.parameter = m2.parameter, trial.value = v2;
       trial.chi2_pair = chi2_at(Point{v2, pr.features, pr.totals});

@@ -145,3 +145,60 @@ TEST_CASE("RMSE floor, time shift, residual windows and the signature fit") {
   CHECK(g.amplitude == 1.5);
   CHECK(g.chi2 == doctest::Approx(0.25 * 5.25));
 }
+
+TEST_CASE("the fit's surrogate: features linear between evaluations, the minimum where they meet the recording") {
+  // One feature saturating with the parameter, f(x) = 1 − exp(−x/0.2), σ = 0.01, recorded at
+  // x = 0.5; evaluated at 0, 0.5, 0.72 and 1.0, as peer-02's side-wall friction fit was.
+  const auto f = [](double x) { return 1.0 - std::exp(-x / 0.2); };
+  const double observed = f(0.5), sd = 0.01;
+  const design::MisfitFunction chi2 = [&](const std::vector<double>& m, const std::vector<double>&, double) {
+    return (m[0] - observed) * (m[0] - observed) / (sd * sd);
+  };
+  std::vector<design::Evaluation> ev;
+  for (double x : {1.0, 0.0, 0.72, 0.5}) ev.push_back({x, {f(x)}, {}, 2.0});  // any order
+  const auto g = design::interpolated_misfit(ev, chi2, 64);
+  REQUIRE(g.size() == 3 * 64 + 1);
+  CHECK(g.front().value == doctest::Approx(0.0));
+  CHECK(g.back().value == doctest::Approx(1.0));
+  const auto m = design::misfit_minimum(g, 10.0, 0.0, 1.5);
+  CHECK(m.value == doctest::Approx(0.5));
+  CHECK(m.chi2 == doctest::Approx(0.0).epsilon(1e-9));
+  CHECK_FALSE(m.at_end);
+  CHECK(m.lo < 0.5);
+  CHECK(m.hi > 0.5);
+  CHECK(m.hi - m.lo < 0.1);
+
+  // Linear features: χ² = A·(x − x0)² exactly between the evaluations (a feature of slope 2
+  // and σ = 0.1: A = 400, so Δχ² = 1 at x0 ± 0.05); the minimum between two evaluations.
+  const design::MisfitFunction lin = [](const std::vector<double>& m2, const std::vector<double>&, double) {
+    return (m2[0] - 2.0 * 0.3) * (m2[0] - 2.0 * 0.3) / 0.01;
+  };
+  const auto g2 = design::interpolated_misfit({{0.0, {0.0}, {}, 5.0}, {1.0, {2.0}, {}, 2.0}}, lin, 1000);
+  const auto m2 = design::misfit_minimum(g2, 1.0, 0.0, 1.0);
+  CHECK(m2.value == doctest::Approx(0.3).epsilon(1e-3));
+  CHECK(m2.lo == doctest::Approx(0.25).epsilon(1e-3));
+  CHECK(m2.hi == doctest::Approx(0.35).epsilon(1e-3));
+  // χ²_min/ν above 1 widens the level: the interval scales with √(χ²_min/ν) when χ²_min > ν.
+  const design::MisfitFunction offset = [&](const std::vector<double>& m3, const std::vector<double>& s, double k) {
+    return 40.0 + lin(m3, s, k);
+  };
+  const auto m3 = design::misfit_minimum(design::interpolated_misfit({{0.0, {0.0}, {}, 5.0}, {1.0, {2.0}, {}, 2.0}}, offset, 1000), 10.0,
+                                         0.0, 1.0);
+  CHECK(m3.hi - m3.lo == doctest::Approx(0.2).epsilon(1e-2));
+
+  // The misfit still falling at the last value run: at_end, the interval open to the bound.
+  const auto m4 = design::misfit_minimum(design::interpolated_misfit({{0.0, {0.0}, {}, 5.0}, {0.2, {0.4}, {}, 2.0}}, lin, 100), 1.0, 0.0,
+                                         1.5);
+  CHECK(m4.at_end);
+  CHECK_FALSE(m4.at_low_end);
+  CHECK(m4.value == doctest::Approx(0.2));
+  CHECK(m4.hi == doctest::Approx(1.5));
+  // The seed count is interpolated as 1/k: halfway between 5 and 2 seeds, k = 1/(0.5/5 + 0.5/2).
+  double seen_k = 0.0;
+  const design::MisfitFunction seeds = [&](const std::vector<double>& m5, const std::vector<double>&, double k) {
+    if (std::abs(m5[0] - 1.0) < 1e-12) seen_k = k;
+    return 0.0;
+  };
+  design::interpolated_misfit({{0.0, {0.0}, {}, 5.0}, {1.0, {2.0}, {}, 2.0}}, seeds, 2);
+  CHECK(seen_k == doctest::Approx(1.0 / (0.5 / 5.0 + 0.5 / 2.0)));
+}

@@ -4,6 +4,7 @@
 // recording in units of the combined scatter, the RMSE floor, the time shift, the windows and
 // load cells where the residual leaves the noise band, and the fit of a mechanism's signature
 // to the observed deviation. The runs themselves are made by data/diagnosis_run.
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -112,5 +113,30 @@ struct SignatureFit {
 };
 SignatureFit fit_signature(const std::vector<double>& deviation_z, const std::vector<double>& signature_z, double a_min,
                            double a_max, int parameters = 1);
+
+// The misfit between evaluated values of one parameter, from a surrogate: each evaluation's
+// feature means, mean force history and seed count are taken linear in the parameter between
+// neighbouring evaluations (1/seeds too) and scored by `chi2`. Features move smoothly with a
+// parameter where χ² need not be a parabola. Evaluations in any order; nothing is extrapolated.
+struct Evaluation {
+  double value = 0.0;
+  std::vector<double> feature_means, series;
+  double seeds = 1.0;
+};
+struct MisfitSample {
+  double value = 0.0, chi2 = 0.0;
+};
+using MisfitFunction = std::function<double(const std::vector<double>& feature_means, const std::vector<double>& series, double seeds)>;
+std::vector<MisfitSample> interpolated_misfit(std::vector<Evaluation> evaluations, const MisfitFunction& chi2, int steps = 64);
+
+// The sampled misfit's minimum and its interval: where it stays within Δχ² = max(1, χ²_min/ν)
+// of the minimum (ν the degrees of freedom; the scaling widens the interval when the model does
+// not reach the noise floor), open to bound_lo/bound_hi on a side where it reaches the last
+// sample. at_end: the minimum is the first or last sample (the misfit still falls that way).
+struct MisfitMinimum {
+  double value = 0.0, chi2 = 0.0, lo = 0.0, hi = 0.0;
+  bool at_end = false, at_low_end = false;
+};
+MisfitMinimum misfit_minimum(const std::vector<MisfitSample>& samples, double nu, double bound_lo, double bound_hi);
 
 }  // namespace rampart::design
