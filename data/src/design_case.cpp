@@ -12,6 +12,7 @@
 #include <rampart/design/static_pressure.h>
 #include <rampart/engine/error.h>
 
+#include "size_reader.h"
 #include "table_reader.h"
 #include "toml_support.h"
 
@@ -27,8 +28,6 @@ constexpr double insertion_solid_fraction = 0.15;
 // its height, so the flow is granular at all.
 constexpr double min_grains_across_width = 5.0;
 constexpr double min_grains_over_barrier = 4.0;
-
-double sphere_volume(double d) { return pi / 6.0 * d * d * d; }
 
 void check_budget(DesignCase& c, double budget, const std::string& where) {
   c.particle_budget = static_cast<std::size_t>(check_whole(budget, 1, std::nullopt, where));
@@ -111,7 +110,22 @@ DesignCase parse_design_case(std::string_view text, std::string origin) {
       throw InputError(fmt::format("{} {}: allowed: at most particle_density_kg_per_m3 = {}", m.at("bulk_density_kg_per_m3"),
                                    c.bulk_density_kg_per_m3, c.particle_density_kg_per_m3));
     }
-    c.grain_diameter_m = m.required_positive("grain_diameter_m", "real grain diameter", "m");
+    // One grain size, or a distribution in the scenarios' keys (a grading as in Wu et al. 2016
+    // Table 3); d50 by mass stands for it in h_f/d, the Savage and Reynolds numbers and k_n.
+    const bool has_size = m.has("size");
+    if (has_size == m.has("grain_diameter_m")) {
+      throw InputError(fmt::format("{}: give either grain_diameter_m or a [material.size] table, not {}", m.here(),
+                                   has_size ? "both" : "neither"));
+    }
+    if (has_size) {
+      std::string size_where;
+      c.size = read_size(m.required_sub("size"), size_where);
+      engine::sample_radii(c.size, 1, 1);  // the engine's own checks of the distribution, once here
+    } else {
+      c.size.kind = engine::SizeDistribution::Kind::monodisperse;
+      c.size.d_min_m = c.size.d_max_m = m.required_positive("grain_diameter_m", "real grain diameter", "m");
+    }
+    c.grain_diameter_m = engine::mass_median_diameter_m(c.size);
     c.friction = check_in_range(m.required_number("friction", "particle Coulomb friction coefficient"), 0.0, 2.0, m.at("friction"), "");
     c.friction_angle_deg = std::atan(c.friction) * 180.0 / pi;
     if (auto phi = m.number("friction_angle_deg")) c.friction_angle_deg = check_in_range(*phi, 1.0, 60.0, m.at("friction_angle_deg"), "deg");
@@ -271,18 +285,23 @@ ModelScale model_scenario(const DesignCase& c) {
   m.mass_model_kg = c.release_mass_kg / (L * L * L) / m.width_factor;
   m.d_geometric_m = c.grain_diameter_m / L;
   const double v_solid = m.mass_model_kg / c.particle_density_kg_per_m3;
-  const double d_budget = std::cbrt(v_solid / (static_cast<double>(c.particle_budget) * pi / 6.0));
-  m.d_model_m = std::max(d_budget, m.d_geometric_m);
-  m.coarse_graining = m.d_model_m / m.d_geometric_m;
-  m.particles = static_cast<std::size_t>(std::llround(v_solid / sphere_volume(m.d_model_m)));
-  if (d_budget <= m.d_geometric_m) {
+  // Every size × the same factor, so a grading keeps its shape; the factor sets the mean
+  // particle volume to the solid volume over the budget.
+  const auto geometric = engine::scaled(c.size, 1.0 / L);
+  const double v_mean = engine::mean_particle_volume_m3(geometric);
+  const double cg_budget = std::cbrt(v_solid / (static_cast<double>(c.particle_budget) * v_mean));
+  m.coarse_graining = std::max(1.0, cg_budget);
+  m.size_model = engine::scaled(geometric, m.coarse_graining);
+  m.d_model_m = m.d_geometric_m * m.coarse_graining;
+  m.particles = static_cast<std::size_t>(std::llround(v_solid / (v_mean * std::pow(m.coarse_graining, 3))));
+  if (cg_budget <= 1.0) {
     m.notes.push_back(fmt::format("the budget of {} particles allows the real grains (d = {:.4g} m at model scale, {} particles)",
                                   c.particle_budget, m.d_geometric_m, m.particles));
   }
   const double barrier_h = c.barrier_height_m / L;
   const double d_max = std::min(m.modelled_width_m / min_grains_across_width, barrier_h / min_grains_over_barrier);
   if (m.d_model_m > d_max) {
-    const double n_min = std::ceil(v_solid / sphere_volume(d_max));
+    const double n_min = std::ceil(v_solid / (v_mean * std::pow(d_max / m.d_geometric_m, 3)));
     throw InputError(fmt::format("{} = {} is too small for the geometry: grains of {:.4g} m at model scale "
                                  "leave fewer than {} across the modelled width ({:.4g} m) or {} over the barrier ({:.4g} m); "
                                  "allowed: a budget of at least {:.0f}",
@@ -336,7 +355,8 @@ ModelScale model_scenario(const DesignCase& c) {
   t += fmt::format("source = \"{}\"\n", c.source.empty() ? c.origin : c.source);
   if (c.quick) t += fmt::format("quick = true\nquick_note = \"{}\"\n", c.quick_note);
   if (coarse) {
-    t += fmt::format("coarse_grained = \"{:.4g} m grains (÷λ: {:.4g} m) modelled as {:.4g} m (factor {:.3g})\"\n", c.grain_diameter_m,
+    t += fmt::format("coarse_grained = \"{}{:.4g} m grains (÷λ: {:.4g} m) modelled as {:.4g} m (factor {:.3g})\"\n",
+                     c.size.kind == engine::SizeDistribution::Kind::monodisperse ? "" : "d50 ", c.grain_diameter_m,
                      m.d_geometric_m, m.d_model_m, m.coarse_graining);
   }
   t += fmt::format("\n[run]\nseed = {}\nduration_s = {:.9g}\nsettle_max_time_s = {:.9g}\nsettle_check_interval_s = {:.9g}\n"
@@ -367,7 +387,18 @@ ModelScale model_scenario(const DesignCase& c) {
                    c.load_cells);
   t += fmt::format("\n[material]\ndensity_kg_per_m3 = {:.9g}\nyoungs_modulus_Pa = {:.9g}\npoisson_ratio = 0.3\nmass_kg = {:.9g}\n",
                    c.particle_density_kg_per_m3, m.modulus_model_Pa, m.mass_model_kg);
-  t += fmt::format("[material.size]\ndistribution = \"monodisperse\"\ndiameter_m = {:.9g}\n", m.d_model_m);
+  if (m.size_model.kind == engine::SizeDistribution::Kind::monodisperse) {
+    t += fmt::format("[material.size]\ndistribution = \"monodisperse\"\ndiameter_m = {:.9g}\n", m.d_model_m);
+  } else if (m.size_model.kind == engine::SizeDistribution::Kind::uniform) {
+    t += fmt::format("[material.size]\ndistribution = \"uniform\"\nd_min_m = {:.9g}\nd_max_m = {:.9g}\n", m.size_model.d_min_m,
+                     m.size_model.d_max_m);
+  } else {
+    std::vector<std::string> bounds, fractions;
+    for (double b : m.size_model.class_bounds_m) bounds.push_back(fmt::format("{:.9g}", b));
+    for (double f : m.size_model.mass_fractions) fractions.push_back(fmt::format("{:.9g}", f));
+    t += fmt::format("[material.size]\ndistribution = \"grading\"\nclass_bounds_m = [{}]\nmass_fractions = [{}]\n",
+                     fmt::join(bounds, ", "), fmt::join(fractions, ", "));
+  }
   t += fmt::format("\n[contact.particle]\nnormal = {{ law = \"linear\", stiffness = {:.9g} }}\n"
                    "damping = {{ law = \"restitution\", restitution = {:.9g} }}\n"
                    "tangential = {{ law = \"linear\", friction = {:.9g}, stiffness_ratio = 1.0 }}\n",

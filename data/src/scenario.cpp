@@ -15,6 +15,7 @@
 #include <rampart/engine/registry.h>
 #include <toml++/toml.h>
 
+#include "size_reader.h"
 #include "table_reader.h"
 #include "toml_support.h"
 
@@ -83,6 +84,10 @@ ContactModelSpec read_group(TableReader& contact, std::string_view name, const C
   return m;
 }
 
+
+
+}  // namespace
+
 engine::SizeDistribution read_size(TableReader t, std::string& where) {
   where = t.here();
   engine::SizeDistribution d;
@@ -124,9 +129,6 @@ engine::SizeDistribution read_size(TableReader t, std::string& where) {
   t.finish();
   return d;
 }
-
-
-}  // namespace
 
 int ScenarioBarrier::engine_cells() const {
   if (cell_bounds_m.empty()) return load_cells;

@@ -12,6 +12,52 @@
 
 namespace rampart::engine {
 
+namespace {
+// (b⁴ − a⁴)/(4(b − a)): the mean of d³ for d uniform in [a, b].
+double mean_d3(double a, double b) { return b > a ? (std::pow(b, 4) - std::pow(a, 4)) / (4.0 * (b - a)) : a * a * a; }
+}  // namespace
+
+double mean_particle_volume_m3(const SizeDistribution& d) {
+  constexpr double k = std::numbers::pi / 6.0;
+  switch (d.kind) {
+    case SizeDistribution::Kind::monodisperse: return k * d.d_min_m * d.d_min_m * d.d_min_m;
+    case SizeDistribution::Kind::uniform: return k * mean_d3(d.d_min_m, d.d_max_m);
+    case SizeDistribution::Kind::grading: {
+      double f_sum = 0.0, n_sum = 0.0;
+      for (std::size_t c = 0; c < d.mass_fractions.size(); ++c) {
+        f_sum += d.mass_fractions[c];
+        n_sum += d.mass_fractions[c] / mean_d3(d.class_bounds_m[c], d.class_bounds_m[c + 1]);
+      }
+      return n_sum > 0.0 ? k * f_sum / n_sum : 0.0;
+    }
+  }
+  return 0.0;
+}
+
+double mass_median_diameter_m(const SizeDistribution& d) {
+  const auto within = [](double a, double b, double u) { return std::pow(std::pow(a, 4) + u * (std::pow(b, 4) - std::pow(a, 4)), 0.25); };
+  switch (d.kind) {
+    case SizeDistribution::Kind::monodisperse: return d.d_min_m;
+    case SizeDistribution::Kind::uniform: return within(d.d_min_m, d.d_max_m, 0.5);
+    case SizeDistribution::Kind::grading: {
+      double below = 0.0;
+      for (std::size_t c = 0; c < d.mass_fractions.size(); ++c) {
+        const double f = d.mass_fractions[c];
+        if (f > 0.0 && below + f >= 0.5) return within(d.class_bounds_m[c], d.class_bounds_m[c + 1], (0.5 - below) / f);
+        below += f;
+      }
+      return d.class_bounds_m.empty() ? 0.0 : d.class_bounds_m.back();
+    }
+  }
+  return 0.0;
+}
+
+SizeDistribution scaled(SizeDistribution d, double factor) {
+  d.d_min_m *= factor, d.d_max_m *= factor;
+  for (auto& b : d.class_bounds_m) b *= factor;
+  return d;
+}
+
 std::vector<double> sample_radii(const SizeDistribution& d, std::size_t n, std::uint64_t seed) {
   SplitMix64 rng(seed);
   std::vector<double> r(n);

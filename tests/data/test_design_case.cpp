@@ -13,6 +13,7 @@
 #include <rampart/data/job_runner.h>
 #include <rampart/design/similitude.h>
 #include <rampart/engine/error.h>
+#include <rampart/engine/generation.h>
 
 using namespace rampart;
 
@@ -257,4 +258,44 @@ TEST_CASE("a site of several stretches: the model's stretches are the site's ÷ 
   both.replace(both.find("channel_width_m"), 0, "slope_deg = 30.0\n");
   CHECK_THROWS_WITH_AS(data::parse_design_case(both, "s.toml"), doctest::Contains("give either slope_deg (one slope) or [[site.stretch]]"),
                        InputError);
+}
+
+TEST_CASE("a graded material: the model keeps the grading's shape, coarse-grained by one factor to the budget") {
+  // Two classes at prototype scale, 0.05–0.1 m (40 % of the mass) and 0.1–0.2 m (60 %).
+  std::string graded = edited("grain_diameter_m = 0.1\n", "");
+  graded.replace(graded.find("particle_budget = 500"), 21, "particle_budget = 1500");  // d50 ≈ 0.16 m: coarser than 0.1 m
+  std::string t = graded;
+  t.replace(t.find("[barrier]"), 0,
+            "[material.size]\ndistribution = \"grading\"\nclass_bounds_m = [0.05, 0.1, 0.2]\nmass_fractions = [0.4, 0.6]\n\n");
+  const auto c = data::parse_design_case(t, "graded.toml");
+  // d50 by mass: inside the upper class, where (d⁴ − a⁴)/(b⁴ − a⁴) = (0.5 − 0.4)/0.6.
+  const double d50 = std::pow(std::pow(0.1, 4) + (0.1 / 0.6) * (std::pow(0.2, 4) - std::pow(0.1, 4)), 0.25);
+  CHECK(c.grain_diameter_m == doctest::Approx(d50));
+  const auto m = data::model_scenario(c);
+  const double L = c.lambda;
+  REQUIRE(m.scenario.size.kind == engine::SizeDistribution::Kind::grading);
+  const double f = m.coarse_graining / L;
+  REQUIRE(m.scenario.size.class_bounds_m.size() == 3);
+  CHECK(m.scenario.size.class_bounds_m[0] == doctest::Approx(0.05 * f));
+  CHECK(m.scenario.size.class_bounds_m[2] == doctest::Approx(0.2 * f));
+  CHECK(m.scenario.size.mass_fractions[1] == doctest::Approx(0.6));
+  CHECK(m.d_model_m == doctest::Approx(d50 * f));
+  // The count: solid volume over the mean particle volume of the scaled grading, within the budget.
+  const double v_solid = m.mass_model_kg / c.particle_density_kg_per_m3;
+  CHECK(static_cast<double>(m.particles) == doctest::Approx(v_solid / engine::mean_particle_volume_m3(m.scenario.size)).epsilon(1e-3));
+  REQUIRE(m.coarse_graining > 1.0);
+  CHECK(static_cast<double>(m.particles) == doctest::Approx(1500.0).epsilon(1e-3));
+  // Sampled radii give that mean volume (the generator's number fractions per class).
+  const auto r = engine::sample_radii(m.scenario.size, 20000, 3);
+  double v = 0.0;
+  for (double x : r) v += 4.0 / 3.0 * std::numbers::pi * x * x * x;
+  CHECK(v / r.size() == doctest::Approx(engine::mean_particle_volume_m3(m.scenario.size)).epsilon(0.02));
+  // Both forms, or neither, are errors; a bad grading names its key.
+  CHECK(error_of(edited("grain_diameter_m = 0.1\n", "grain_diameter_m = 0.1\n[material.size]\ndistribution = \"monodisperse\"\ndiameter_m = 0.1\n"))
+            .find("give either grain_diameter_m or a [material.size] table, not both") != std::string::npos);
+  CHECK(error_of(graded).find("give either grain_diameter_m or a [material.size] table, not neither") != std::string::npos);
+  std::string bad = t;
+  bad.replace(bad.find("[0.4, 0.6]"), 10, "[0.4, 0.5]");
+  CHECK(error_of(bad).find("material.size.mass_fractions") != std::string::npos);
+  CHECK(error_of(bad).find("allowed: 1") != std::string::npos);
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <rampart/data/scenario.h>
+#include <rampart/engine/generation.h>
 
 namespace rampart::data {
 
@@ -43,7 +44,8 @@ struct DesignCase {
   // [material]
   double particle_density_kg_per_m3 = 0.0;
   double bulk_density_kg_per_m3 = 0.0;
-  double grain_diameter_m = 0.0;
+  double grain_diameter_m = 0.0;     // the grains' representative size: with a grading, its mass-median d50
+  engine::SizeDistribution size;     // grain_diameter_m alone, or [material.size] as in scenarios (prototype scale)
   double friction = 0.0;             // particle–particle (and wall) Coulomb coefficient
   double friction_angle_deg = 0.0;   // bulk, for K models and the Savage number; default atan(friction)
   double restitution = 0.5;
@@ -123,8 +125,9 @@ struct ModelScale {
   double lambda = 1.0;
   double width_factor = 1.0;        // channel width / modelled width (a periodic slice)
   double modelled_width_m = 0.0;    // model scale
-  double d_model_m = 0.0;           // coarse-grained grain diameter in the model
-  double d_geometric_m = 0.0;       // the real grain ÷ λ
+  double d_model_m = 0.0;           // coarse-grained grain diameter in the model (d50 of a grading)
+  double d_geometric_m = 0.0;       // the real grain ÷ λ (d50 of a grading)
+  engine::SizeDistribution size_model;  // the case's sizes ÷ λ × coarse_graining (a grading keeps its shape)
   double coarse_graining = 1.0;     // d_model / d_geometric
   double modulus_model_Pa = 0.0;    // E* used in the model
   double stiffness_model_N_per_m = 0.0;

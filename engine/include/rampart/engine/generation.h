@@ -24,6 +24,14 @@ struct SizeDistribution {
   std::vector<double> mass_fractions;
 };
 
+// The distribution's mean particle volume (m³) as sample_radii draws it (number fractions per
+// class ∝ mass fraction / mean d³ of the class, d uniform within a class), and its mass-median
+// diameter d50 (m): the cumulative mass within a class with d uniform is (d⁴ − a⁴)/(b⁴ − a⁴).
+double mean_particle_volume_m3(const SizeDistribution& d);
+double mass_median_diameter_m(const SizeDistribution& d);
+// Every diameter × factor (a grading's shape kept: coarse-graining and geometric scaling).
+SizeDistribution scaled(SizeDistribution d, double factor);
+
 // n radii (m). For a grading, the number of particles per class is chosen so the mass fractions hold.
 std::vector<double> sample_radii(const SizeDistribution& d, std::size_t n, std::uint64_t seed);
 
