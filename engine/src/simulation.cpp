@@ -446,8 +446,11 @@ void Simulation::step(std::uint64_t n_steps) {
     if (s.steps % 500 == 0) {
       const double ke = kinetic_energy_J() + rotational_energy_J();
       const double supplied = s.energy_ref + std::max(0.0, s.potential_ref - potential_energy_J());
+      // Tolerance: the work of gravity over a micrometre on the whole mass (a clump's member
+      // spheres share its mass, so clumps count once).
       double scale = 0.0;
-      for (std::size_t i = 0; i < m; ++i) scale += p.m[i];
+      for (std::size_t i = 0; i < m; ++i) scale += p.body[i] < 0 ? p.m[i] : 0.0;
+      for (double mc : s.clumps.mass) scale += mc;
       scale *= norm(s.g) * 1e-6;
       if (ke > 2.0 * supplied + scale) {
         throw PhysicsError(s.instability(fmt::format(
