@@ -5,6 +5,7 @@
 //
 //   bench_engine [all|bed|flume|scaling] [--flume-steps N]
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -25,6 +26,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Resident set now (MiB), from /proc/self/statm (pages).
+double current_rss_mib() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0.0;
+  unsigned long size = 0, resident = 0;
+  const int got = std::fscanf(f, "%lu %lu", &size, &resident);
+  std::fclose(f);
+  return got == 2 ? static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0 : 0.0;
+}
+
 double peak_rss_mib() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -41,6 +52,9 @@ ContactModelSpec flume_laws(double mu) {
 // A bed of n spheres (d = 5 mm, flume-A material) poured into a box and let fall for 0.25 s.
 // skin_m = 0 uses the engine's default skin (0.3 × the largest radius).
 Simulation poured_bed(std::size_t n, int threads, double skin_m = 0.0015) {
+  // The spec dies with the lambda, as `rampart simulate`'s does: the initial packing is not
+  // held beside the engine's own copy while it runs (peak memory is the engine's).
+  auto sim = [&] {
   SimulationSpec s;
   s.material = {2500.0, 5.0e6, 0.3};
   s.particle_laws = flume_laws(0.4);
@@ -60,7 +74,8 @@ Simulation poured_bed(std::size_t n, int threads, double skin_m = 0.0015) {
   s.time_step_s = 4e-5;
   s.neighbor_skin_m = skin_m;
   s.threads = threads;
-  auto sim = Simulation::create(s);
+  return Simulation::create(s);
+  }();
   sim.advance_to(0.25);
   return sim;
 }
@@ -109,7 +124,9 @@ int main(int argc, char** argv) {
   }
   if (what == "all" || what == "scaling") {
     // The engine's default skin (0.75 mm here), as a user would run a large bed.
+    double before_mib = 0.0;
     for (std::size_t n : {2000, 20000, 200000}) {
+      if (n == 200000) before_mib = current_rss_mib();
       auto sim = poured_bed(n, 2, 0.0);
       const std::uint64_t steps = n >= 200000 ? 100 : 500;
       const auto t0 = std::chrono::steady_clock::now();
@@ -117,8 +134,9 @@ int main(int argc, char** argv) {
       report(("scaling-bed-" + std::to_string(n)).c_str(), 2, n, steps, seconds_since(t0));
     }
     std::printf("peak_rss_MiB=%.1f (whole process, generation included, after the 200000-particle bed: %.0f bytes per "
-                "particle)\n",
-                peak_rss_mib(), peak_rss_mib() * 1048576.0 / 200000.0);
+                "particle; the process held %.1f MiB before the bed, so the bed's own share is %.0f bytes per particle)\n",
+                peak_rss_mib(), peak_rss_mib() * 1048576.0 / 200000.0, before_mib,
+                (peak_rss_mib() - before_mib) * 1048576.0 / 200000.0);
   }
   return 0;
 }

@@ -19,6 +19,7 @@ void Simulation::State::compute_forces() {
   const int stride = pair_model.history_stride();
   const double ly = spec.domain_max.y - spec.domain_min.y;
   const bool periodic = spec.periodic_y;
+  const bool rolling = !reaction_torque.empty();
   double max_overlap = 0.0;
   std::size_t pair_contacts = 0, wall_contacts = 0;
 
@@ -91,26 +92,44 @@ void Simulation::State::compute_forces() {
         const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
         p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
         p.tx[i] += -b.ai[e] * cx + b.mrx[e], p.ty[i] += -b.ai[e] * cy + b.mry[e], p.tz[i] += -b.ai[e] * cz + b.mrz[e];
-        double* rj = &reaction[6 * k];
+        double* rj = &reaction[3 * k];
         rj[0] = -fx, rj[1] = -fy, rj[2] = -fz;
-        rj[3] = -b.aj[e] * cx - b.mrx[e], rj[4] = -b.aj[e] * cy - b.mry[e], rj[5] = -b.aj[e] * cz - b.mrz[e];
+        if (rolling) {
+          double* mj = &reaction_torque[3 * k];
+          mj[0] = -b.mrx[e], mj[1] = -b.mry[e], mj[2] = -b.mrz[e];
+        }
       }
       }
     }
   }
 
-  // Each particle adds the reactions of the pairs in which it is the second, in slot order.
+  // Each particle adds the reactions of the pairs in which it is the second, in slot order. The
+  // reaction −F acts at the contact point, a_j·n from j's centre (n from j to i, as in the pair
+  // pass): its torque about j is a_j·(n × −F); the tangential part alone has a moment, so this
+  // is the pair pass's −a_j·(n × F_t).
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t j = 0; j < n; ++j) {
     double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
-    for (std::uint32_t q = rev_off[i]; q < rev_off[i + 1]; ++q) {
+    for (std::uint32_t q = rev_off[j]; q < rev_off[j + 1]; ++q) {
       const std::uint32_t k = rev_slot[q];
       if (!pair_active[k]) continue;
-      const double* rj = &reaction[6 * k];
-      fx += rj[0], fy += rj[1], fz += rj[2], tx += rj[3], ty += rj[4], tz += rj[5];
+      const std::uint32_t i = pair_i[k];
+      const double dx = p.x[i] - p.x[j], dz = p.z[i] - p.z[j];
+      double dy = p.y[i] - p.y[j];
+      if (periodic) dy -= ly * std::nearbyint(dy / ly);
+      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+      // a_j/d: the lever a_j = r_j − δ/2 with δ = r_i + r_j − d, over d to scale (dx, dy, dz) to a_j·n.
+      const double s = 0.5 * (p.r[j] - p.r[i] + d) / d;
+      const double* rj = &reaction[3 * k];
+      fx += rj[0], fy += rj[1], fz += rj[2];
+      tx += s * (dy * rj[2] - dz * rj[1]), ty += s * (dz * rj[0] - dx * rj[2]), tz += s * (dx * rj[1] - dy * rj[0]);
+      if (rolling) {
+        const double* mj = &reaction_torque[3 * k];
+        tx += mj[0], ty += mj[1], tz += mj[2];
+      }
     }
-    p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
-    p.tx[i] += tx, p.ty[i] += ty, p.tz[i] += tz;
+    p.fx[j] += fx, p.fy[j] += fy, p.fz[j] += fz;
+    p.tx[j] += tx, p.ty[j] += ty, p.tz[j] += tz;
   }
 
   // Walls, per block of particles: forces go to the block's own particles; the wall's share is

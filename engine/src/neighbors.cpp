@@ -35,19 +35,26 @@ void Simulation::State::rebuild_neighbors() {
   // Contact histories of the old pairs, keyed by the particle ids.
   const int stride = pair_model.history_stride();
   struct OldContact {
-    std::uint32_t id_a, id_b, row;
+    std::uint32_t id_a, id_b;  // its history is row k of old_history for old_contacts[k]
   };
   std::vector<OldContact> old_contacts;
   std::vector<double> old_history;  // only the rows of the old contacts, compactly
   if (stride > 0) {
+    std::size_t active = 0;
+    for (std::size_t k = 0; k < pair_j.size(); ++k) active += pair_active[k];
+    old_contacts.reserve(active);
+    old_history.reserve(active * static_cast<std::size_t>(stride));
     for (std::size_t k = 0; k < pair_j.size(); ++k) {
       if (pair_active[k] && !row_is_zero(&pair_history[k * stride], stride)) {
-        old_contacts.push_back({p.id[pair_i[k]], p.id[pair_j[k]], static_cast<std::uint32_t>(old_contacts.size())});
+        old_contacts.push_back({p.id[pair_i[k]], p.id[pair_j[k]]});
         old_history.insert(old_history.end(), &pair_history[k * stride], &pair_history[k * stride] + stride);
       }
     }
   }
-  pair_history = {};
+  // The old list's arrays are not needed past this point: freed now, so that they do not
+  // coexist with the new ones at the peak of the rebuild (docs/benchmarks.md, memory).
+  const std::size_t old_pairs = pair_j.size();
+  pair_history = {}, pair_i = {}, pair_j = {}, rev_slot = {}, reaction = {}, reaction_torque = {}, pair_active = {};
 
   // Keep the particles inside the domain; wrap the periodic direction.
   std::vector<std::uint32_t> keep;
@@ -134,6 +141,7 @@ void Simulation::State::rebuild_neighbors() {
     for (std::size_t k = 0; k < n; ++k) std::copy_n(&w.history[order[k] * ws], ws, &h[k * ws]);
     w.history.swap(h);
   }
+  keep = {}, cell_idx = {}, order = {};  // scratch of the sort, freed before the pair list grows
 
   // Half pair list with a half stencil: each particle meets the later particles of its own cell
   // and every particle of the 13 cells "ahead" of it, so each pair is found once, in one
@@ -173,7 +181,7 @@ void Simulation::State::rebuild_neighbors() {
   std::vector<std::vector<std::uint32_t>> found(threads);
   std::vector<std::uint32_t> count(n);
   // Reserve from the last list's density so the buffers do not grow by doubling.
-  const double per_particle = n_old ? static_cast<double>(pair_j.size()) / static_cast<double>(n_old) : 8.0;
+  const double per_particle = n_old ? static_cast<double>(old_pairs) / static_cast<double>(n_old) : 8.0;
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
@@ -186,8 +194,10 @@ void Simulation::State::rebuild_neighbors() {
       count[i] = static_cast<std::uint32_t>(mine.size() - before);
     }
   }
+  cell_start = {};
   pair_off.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) pair_off[i + 1] = pair_off[i] + count[i];
+  count = {};
   const std::size_t n_pairs = pair_off[n];
   pair_i.resize(n_pairs);
   pair_j.resize(n_pairs);
@@ -214,7 +224,8 @@ void Simulation::State::rebuild_neighbors() {
   index_of_id.assign(n ? max_id + 1 : 0, UINT32_MAX);
   for (std::size_t i = 0; i < n; ++i) index_of_id[p.id[i]] = static_cast<std::uint32_t>(i);
   if (!old_contacts.empty()) {
-    for (const auto& [ida, idb, old_row] : old_contacts) {
+    for (std::size_t old_row = 0; old_row < old_contacts.size(); ++old_row) {
+      const auto [ida, idb] = old_contacts[old_row];
       if (ida > max_id || idb > max_id) continue;
       const std::uint32_t a = index_of_id[ida], b = index_of_id[idb];
       if (a == UINT32_MAX || b == UINT32_MAX) continue;  // one of them was deleted
@@ -242,7 +253,8 @@ void Simulation::State::rebuild_neighbors() {
     for (std::size_t k = 0; k < n_pairs; ++k) rev_slot[fill[pair_j[k]]++] = static_cast<std::uint32_t>(k);
   }
   // Reactions are read only where the slot is in contact (pair_active).
-  reaction.resize(6 * n_pairs);
+  reaction.resize(3 * n_pairs);
+  if (pair_model.spec().rolling) reaction_torque.resize(3 * n_pairs);
   // Pair blocks: runs of owner particles whose slots fit one ContactBatch (a particle with more
   // slots than a batch holds gets a block of its own and is processed in several batches).
   pair_block_start.clear();

@@ -81,9 +81,13 @@ struct Simulation::State {
   std::vector<std::uint32_t> pair_off, pair_i, pair_j;  // slot k: pair (pair_i[k], pair_j[k]), i < j
   std::vector<std::uint32_t> rev_off, rev_slot;         // slots where a particle is the j of the pair
   std::vector<double> pair_history;                      // pair_model.history_stride() per slot
-  // The owner i of a slot gets its force and torque directly in the pair pass; the reaction on
-  // j is kept per slot (3 force + 3 torque) and summed by j afterwards.
-  std::vector<double> reaction;                          // 6 per slot
+  // The owner i of a slot gets its force and torque directly in the pair pass; the reaction
+  // force on j is kept per slot and summed by j afterwards, which rebuilds the torque of that
+  // force from the pair's geometry (positions do not change in between). Only a rolling
+  // torque, which the geometry cannot give, is kept too (and only when the model has one):
+  // 24 bytes a slot instead of 48.
+  std::vector<double> reaction;                          // 3 per slot: the force on j, N
+  std::vector<double> reaction_torque;                   // 3 per slot with a rolling law: the rolling torque on j, N·m
   std::vector<std::uint32_t> pair_block_start;           // first owner particle of each pair block
   std::vector<std::uint8_t> pair_active;                 // 1 where the slot is in contact this step
   std::vector<double> x_ref, y_ref, z_ref;               // positions at the last rebuild
