@@ -79,3 +79,49 @@ TEST_CASE("oblique and grazing impacts match LIGGGHTS 3.8 (tangential history, S
   CHECK(grazing.v.x == doctest::Approx(2.360282).epsilon(1e-5));
   CHECK(grazing.w.y == doctest::Approx(619.7).epsilon(1e-4));
 }
+
+TEST_CASE("an oblique collision of two unequal spheres conserves linear and angular momentum") {
+  // The pair pass gives the first sphere its force and torque; the second gets the reaction,
+  // whose torque is rebuilt from the geometry (and the rolling torque, when there is one): any
+  // error in the lever or its sign breaks the balance of angular momentum about the origin.
+  for (const bool rolling : {false, true}) {
+    CAPTURE(rolling);
+    SimulationSpec s;
+    s.gravity_mps2 = {0, 0, 0};
+    s.material = {rho, E, nu};
+    s.positions = {{0, 0, 0}, {2.4 * R + 1e-4, 0.0, 0.9 * R}};
+    s.radii = {R, 1.5 * R};
+    s.velocities = {{0.8, 0.1, 0.3}, {-0.4, 0.0, -0.2}};
+    s.particle_laws = hertz_laws(0.5, 0.4);
+    if (rolling) s.particle_laws.rolling = LawChoice{"epsd2", {{"rolling_friction", 0.3}}};
+    s.time_step_s = 2e-6;
+    s.threads = 1;
+    auto sim = Simulation::create(s);
+    const auto& p = sim.particles();
+    const auto momenta = [&] {
+      Vec3 P{0, 0, 0}, L{0, 0, 0};
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec3 x{p.x[i], p.y[i], p.z[i]}, v{p.vx[i], p.vy[i], p.vz[i]}, w{p.wx[i], p.wy[i], p.wz[i]};
+        P = P + p.m[i] * v;
+        L = L + p.m[i] * cross(x, v) + (0.4 * p.m[i] * p.r[i] * p.r[i]) * w;
+      }
+      return std::pair{P, L};
+    };
+    const auto [P0, L0] = momenta();
+    bool touched = false;
+    for (int k = 0; k < 2000000; ++k) {
+      sim.step();
+      touched |= sim.last_step().pair_contacts > 0;
+      if (touched && sim.last_step().pair_contacts == 0) break;
+    }
+    REQUIRE(touched);
+    const auto [P1, L1] = momenta();
+    // The contact spun the spheres up (friction acted), and both momenta are kept to rounding.
+    double spin = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) spin = std::max(spin, std::abs(p.wy[i]));
+    CHECK(spin > 5.0);
+    const double l_scale = sphere_mass() * 1.0 * 2.5 * R;
+    CHECK(norm(P1 - P0) < 1e-12 * sphere_mass());
+    CHECK(norm(L1 - L0) < 1e-9 * l_scale);
+  }
+}
