@@ -37,7 +37,7 @@ std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
   add_optional(*sub, "--run-cache", o->run_cache, "Folder of finished runs shared between diagnoses of one scenario (reused only by the "
                                                   "same build)");
   sub->add_option("--threads", o->threads, "Cores for the runs (0: all); results do not depend on it")->check(CLI::Range(0, 1024));
-  sub->add_flag("--quick", o->quick, "A first answer: 3 seeds, candidates ranked, no fit runs");
+  sub->add_flag("--quick", o->quick, "A first answer: the ensemble and the signatures, candidates ranked, no confirmation, fit or verification runs");
   sub->add_flag("--quiet", o->quiet, "No progress line");
   sub->footer("\nWrites into the output folder: diagnosis.json (verdict, mismatch, candidates, selected, rmse_before_N, rmse_after_N,\n"
               "rmse_floor_N, improvement, summary), diagnosis-force.csv, diagnosis-features.csv, diagnosis-candidates.csv.\n"

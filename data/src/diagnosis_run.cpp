@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <numeric>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -20,6 +21,8 @@ namespace rampart::data {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+// No feature left out of the fit's χ² (the jackknife leaves one out at a time).
+constexpr std::size_t none_left_out = std::numeric_limits<std::size_t>::max();
 // How far a signature measured at one probe value is extrapolated, in probe steps.
 constexpr double max_signature_extrapolation = 1.5;
 
@@ -301,7 +304,9 @@ std::string signed_percent(double observed, double predicted) {
 
 DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRunner& runner, const DiagnosisOptions& o_in) {
   DiagnosisOptions o = o_in;
-  if (o.quick) o.ensemble_seeds = std::min(o.ensemble_seeds, 3), o.confirm_candidates = 0, o.fit_evaluations = 0, o.verify_seeds = 0;
+  // Quick keeps the ensemble: with 3 seeds the Student-t band is ~19σ wide and hides most
+  // mismatches (5 seeds: ~6.6σ); it saves the confirmation, fit and verification runs.
+  if (o.quick) o.confirm_candidates = 0, o.fit_evaluations = 0, o.verify_seeds = 0;
   if (o.ensemble_seeds < 2) throw InputError(fmt::format("ensemble of {} seeds: allowed: at least 2 (the issue asks for 5)", o.ensemble_seeds));
   const auto t0 = std::chrono::steady_clock::now();
   DiagnosisResult out;
@@ -453,18 +458,20 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (const auto& tot : ens.totals) var_t[t] += (tot[t] - out.before_mean_N[t]) * (tot[t] - out.before_mean_N[t]);
     var_t[t] /= static_cast<double>(ens.totals.size() - 1);
   }
-  // `means` the features' means over k seeds, `series` the mean force history.
-  const auto chi2_of_means = [&](const std::vector<double>& means, const std::vector<double>& series, double k) {
+  // `means` the features' means over k seeds, `series` the mean force history; `left_out` a
+  // feature's index, or means.size() for the force history, that does not count (the jackknife
+  // of the fit), or none.
+  const auto chi2_without = [&](const std::vector<double>& means, const std::vector<double>& series, double k, std::size_t left_out) {
     double s = 0.0;
     for (std::size_t i = 0; i < means.size(); ++i) {
-      if (!std::isfinite(out.before[i].z) || !std::isfinite(means[i])) continue;
+      if (i == left_out || !std::isfinite(out.before[i].z) || !std::isfinite(means[i])) continue;
       const auto it = std::find(stats.names.begin(), stats.names.end(), out.before[i].name);
       const double sd = stats.sd[static_cast<std::size_t>(it - stats.names.begin())];
       const double floor = design::resolution_floor(means[i]);
       const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
       s += (rec_features[i].value - means[i]) * (rec_features[i].value - means[i]) / v;
     }
-    for (double from = 0.0; from < out.t_s.back(); from += o.window_s) {
+    for (double from = 0.0; left_out != means.size() && from < out.t_s.back(); from += o.window_s) {
       double r2 = 0.0, b2 = 0.0;
       for (std::size_t t = 0; t < std::min(n, series.size()); ++t) {
         if (!(out.t_s[t] > from && out.t_s[t] <= from + o.window_s)) continue;
@@ -474,6 +481,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (b2 > 0.0) s += r2 / b2;
     }
     return s;
+  };
+  const auto chi2_of_means = [&](const std::vector<double>& means, const std::vector<double>& series, double k) {
+    return chi2_without(means, series, k, none_left_out);
   };
   const auto chi2_at = [&](const Point& p) {
     return chi2_of_means(column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size()));
@@ -668,14 +678,16 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // The fit's surrogate (design::interpolated_misfit): peer-02 showed why not a parabola through
   // χ², which fell 80-fold from μ = 0 to 0.5 and rose sixfold to 1.0; the parabola's vertex lay
   // at 0.75, between two values each ten times worse than 0.5.
-  const auto surrogate = [&] {
+  const auto surrogate = [&](std::size_t left_out = none_left_out) {
     std::vector<design::Evaluation> ev;
     for (const auto& p : pts) {
       if (!p.features.empty()) {
         ev.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size())});
       }
     }
-    return design::interpolated_misfit(std::move(ev), chi2_of_means);
+    return design::interpolated_misfit(std::move(ev), [&](const std::vector<double>& m, const std::vector<double>& ser, double k) {
+      return chi2_without(m, ser, k, left_out);
+    });
   };
   const double tol = 0.01 * (best.hi - best.lo);
   const double nu = std::max(1.0, static_cast<double>(out.before.size()) + out.t_s.back() / o.window_s - 1.0);
@@ -722,6 +734,30 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     out.notes.push_back(fmt::format("the misfit still falls towards the last value run ({:.4g}): the fitted value is that value, its "
                                     "interval open to the bound",
                                     sel.value));
+  }
+  // The Δχ² interval measures the noise only. How far the value rests on single features is
+  // measured by fitting again with each feature (and the force history as one) left out: the
+  // jackknife standard error of those values, √((m−1)/m·Σ(θ₋f − θ̄)²), is added in quadrature
+  // to each side. Features that disagree — a model that differs from the recording's in form,
+  // not only by its parameter — widen the interval.
+  if (!best.discrete && pts.size() >= 2) {
+    std::vector<double> theta;
+    for (std::size_t f = 0; f <= out.before.size(); ++f) {
+      if (f < out.before.size() && !std::isfinite(out.before[f].z)) continue;
+      theta.push_back(design::misfit_minimum(surrogate(f), nu - 1.0, best.lo, best.hi).value);
+    }
+    const double m = static_cast<double>(theta.size());
+    const double mean = std::accumulate(theta.begin(), theta.end(), 0.0) / m;
+    double ss = 0.0;
+    for (double t : theta) ss += (t - mean) * (t - mean);
+    const double se = m > 1.0 ? std::sqrt((m - 1.0) / m * ss) : 0.0;
+    if (se > 0.0) {
+      if (sel.lo > best.lo) sel.lo = std::max(best.lo, sel.value - std::hypot(sel.value - sel.lo, se));
+      if (sel.hi < best.hi) sel.hi = std::min(best.hi, sel.value + std::hypot(sel.hi - sel.value, se));
+      out.notes.push_back(fmt::format("jackknife over {} features and the force history: leaving one out moves the fitted value by a "
+                                      "standard error of {:.3g} {}, added in quadrature to the Δχ² interval",
+                                      theta.size() - 1, se, best.unit));
+    }
   }
   // An evaluated value within a quarter of the interval of the minimum is as good a fit as the
   // data can tell: it is taken, and its runs count towards the verification.

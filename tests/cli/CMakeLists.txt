@@ -157,9 +157,10 @@ rampart_cli_test(diagnose-concealed-rolling 0 "rank +mechanism.*1 +rolling_resis
 rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet)
 set_tests_properties(cli:diagnose-concealed-rolling cli:diagnose-control PROPERTIES FIXTURES_REQUIRED diag_recordings)
-# A pair: rolling resistance and a basal friction of 0.8 (for 0.4) concealed together. Rolling
+# A pair: rolling resistance and a basal friction of 1.2 (for 0.4) concealed together. Rolling
 # resistance alone leaves features outside the band, so a second mechanism is tried with it and
-# kept. In this 4 cm flume of 300 grains the second is named sidewall_friction, whose signature
+# kept. (With 0.8, the rolling fit alone brought every feature into the band once the fit used
+# the surrogate and the engine's rounding changed: no pair was needed.) In this 4 cm flume of 300 grains the second is named sidewall_friction, whose signature
 # is alike (docs/validation-notes.md): the test holds the pair step's working, not its naming.
 set(tiny_rolling_basal ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-rolling-basal.toml)
 rampart_cli_test(diagnose-make-pair-recording 0 "tiny-rolling-basal: done \\(seed 77" ARGS simulate ${tiny_rolling_basal} --seed 77 --out diag-rec-pair --threads 1 --quiet)
