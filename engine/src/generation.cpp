@@ -52,6 +52,21 @@ double mass_median_diameter_m(const SizeDistribution& d) {
   return 0.0;
 }
 
+std::string describe(const SizeDistribution& d) {
+  switch (d.kind) {
+    case SizeDistribution::Kind::monodisperse: return fmt::format("{:.4g} m", d.d_min_m);
+    case SizeDistribution::Kind::uniform: return fmt::format("uniform {:.4g}–{:.4g} m", d.d_min_m, d.d_max_m);
+    case SizeDistribution::Kind::grading: {
+      std::string s = "grading:";
+      for (std::size_t c = 0; c < d.mass_fractions.size(); ++c) {
+        s += fmt::format("{} {:.4g}–{:.4g} m {:.3g} %", c ? "," : "", d.class_bounds_m[c], d.class_bounds_m[c + 1], 100.0 * d.mass_fractions[c]);
+      }
+      return s;
+    }
+  }
+  return {};
+}
+
 SizeDistribution scaled(SizeDistribution d, double factor) {
   d.d_min_m *= factor, d.d_max_m *= factor;
   for (auto& b : d.class_bounds_m) b *= factor;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <rampart/data/atomic_file.h>
 #include <rampart/engine/error.h>
+#include <rampart/engine/generation.h>
 #include <rampart/reports/simulation_output.h>
 
 namespace rampart::reports {
@@ -60,6 +61,7 @@ ordered_json design_json(const data::DesignRun& r, const Provenance& prov) {
                  {"particle_density_kg_per_m3", c.particle_density_kg_per_m3},
                  {"bulk_density_kg_per_m3", c.bulk_density_kg_per_m3},
                  {"grain_diameter_m", c.grain_diameter_m},
+                 {"grain_sizes", engine::describe(c.size)},
                  {"friction", c.friction},
                  {"friction_angle_deg", c.friction_angle_deg},
                  {"restitution", c.restitution},

@@ -644,7 +644,12 @@ ReportOutput design_run_report(const json& j, const std::filesystem::path& resul
   add("release mass", "release_mass_kg", "kg");
   add("particle density", "particle_density_kg_per_m3", "kg/m³");
   add("bulk density", "bulk_density_kg_per_m3", "kg/m³");
-  add("grain diameter", "grain_diameter_m", "m");
+  // Sizes other than one diameter ("grading: …", "uniform …"): d50 by mass stands for them.
+  const bool graded = in.contains("grain_sizes") && in["grain_sizes"].is_string() &&
+                      (in["grain_sizes"].get<std::string>().rfind("grading", 0) == 0 ||
+                       in["grain_sizes"].get<std::string>().rfind("uniform", 0) == 0);
+  add(graded ? "grain diameter (d50 by mass)" : "grain diameter", "grain_diameter_m", "m");
+  if (graded) it.rows.push_back({"grain sizes", in["grain_sizes"].get<std::string>(), ""});
   add("Coulomb friction (particles, walls)", "friction", "-");
   add("friction angle", "friction_angle_deg", "°");
   add("restitution", "restitution", "-");

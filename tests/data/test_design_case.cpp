@@ -271,6 +271,7 @@ TEST_CASE("a graded material: the model keeps the grading's shape, coarse-graine
   // d50 by mass: inside the upper class, where (d⁴ − a⁴)/(b⁴ − a⁴) = (0.5 − 0.4)/0.6.
   const double d50 = std::pow(std::pow(0.1, 4) + (0.1 / 0.6) * (std::pow(0.2, 4) - std::pow(0.1, 4)), 0.25);
   CHECK(c.grain_diameter_m == doctest::Approx(d50));
+  CHECK(engine::describe(c.size) == "grading: 0.05–0.1 m 40 %, 0.1–0.2 m 60 %");  // the report's line
   const auto m = data::model_scenario(c);
   const double L = c.lambda;
   REQUIRE(m.scenario.size.kind == engine::SizeDistribution::Kind::grading);

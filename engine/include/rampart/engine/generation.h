@@ -2,6 +2,7 @@
 // Particle generation: radii from a size distribution and random non-overlapping insertion in a
 // box, both from a seed (SplitMix64), so a scenario plus a seed gives the same packing.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <rampart/engine/spec.h>
@@ -29,6 +30,8 @@ struct SizeDistribution {
 // diameter d50 (m): the cumulative mass within a class with d uniform is (d⁴ − a⁴)/(b⁴ − a⁴).
 double mean_particle_volume_m3(const SizeDistribution& d);
 double mass_median_diameter_m(const SizeDistribution& d);
+// One line for reports: "0.08 m", "uniform 0.02–0.04 m", "grading: 0.04–0.08 m 50 %, …".
+std::string describe(const SizeDistribution& d);
 // Every diameter × factor (a grading's shape kept: coarse-graining and geometric scaling).
 SizeDistribution scaled(SizeDistribution d, double factor);
 
