@@ -8,6 +8,7 @@
 #include <mutex>
 #include <numbers>
 #include <numeric>
+#include <random>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -458,6 +459,15 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (const auto& tot : ens.totals) var_t[t] += (tot[t] - out.before_mean_N[t]) * (tot[t] - out.before_mean_N[t]);
     var_t[t] /= static_cast<double>(ens.totals.size() - 1);
   }
+  // The residual windows of the force history: sample t is in window w when
+  // w·window_s < t_s ≤ (w+1)·window_s (the first sample, at 0, in none).
+  std::vector<int> window_of(n, -1);
+  std::size_t windows = 0;
+  for (double from = 0.0; from < out.t_s.back(); from += o.window_s, ++windows) {
+    for (std::size_t t = 0; t < n; ++t) {
+      if (out.t_s[t] > from && out.t_s[t] <= from + o.window_s) window_of[t] = static_cast<int>(windows);
+    }
+  }
   // `means` the features' means over k seeds, `series` the mean force history; `left_out` a
   // feature's index, or means.size() for the force history, that does not count (the jackknife
   // of the fit), or none.
@@ -471,14 +481,17 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
       s += (rec_features[i].value - means[i]) * (rec_features[i].value - means[i]) / v;
     }
-    for (double from = 0.0; left_out != means.size() && from < out.t_s.back(); from += o.window_s) {
-      double r2 = 0.0, b2 = 0.0;
+    if (left_out != means.size()) {
+      std::vector<double> r2(windows, 0.0), b2(windows, 0.0);
       for (std::size_t t = 0; t < std::min(n, series.size()); ++t) {
-        if (!(out.t_s[t] > from && out.t_s[t] <= from + o.window_s)) continue;
-        r2 += (out.recording_N[t] - series[t]) * (out.recording_N[t] - series[t]);
-        b2 += var_t[t] * (1.0 + 1.0 / k) + out.noise_sd_N * out.noise_sd_N;
+        if (window_of[t] < 0) continue;
+        const auto w = static_cast<std::size_t>(window_of[t]);
+        r2[w] += (out.recording_N[t] - series[t]) * (out.recording_N[t] - series[t]);
+        b2[w] += var_t[t] * (1.0 + 1.0 / k) + out.noise_sd_N * out.noise_sd_N;
       }
-      if (b2 > 0.0) s += r2 / b2;
+      for (std::size_t w = 0; w < windows; ++w) {
+        if (b2[w] > 0.0) s += r2[w] / b2[w];
+      }
     }
     return s;
   };
@@ -697,12 +710,26 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (const auto& p : pts) xs.push_back(p.p);
     std::sort(xs.begin(), xs.end());
     double x = m.value;
+    const double tenth = 0.1 * (best.hi - best.lo);
     if (m.at_end && xs.size() >= 2) {
       // The misfit falls towards an end of what has been run: step outward by the last spacing,
       // and by at least a tenth of the range (two values close together give no direction).
       const double end = m.at_low_end ? xs.front() : xs.back(), inner = m.at_low_end ? xs[1] : xs[xs.size() - 2];
-      const double step = std::max(std::abs(end - inner), 0.1 * (best.hi - best.lo));
+      const double step = std::max(std::abs(end - inner), tenth);
       x = std::clamp(end + (m.at_low_end ? -step : step), best.lo, best.hi);
+    } else if (std::any_of(xs.begin(), xs.end(), [&](double p) { return std::abs(p - x) < tol; })) {
+      // The minimum is at a value already run (or between values run close together): its
+      // neighbours must be within a tenth of the range before the surrogate is trusted there, so
+      // the wider side is probed a tenth away (peer-01: runs at 0, 0.25 and 0.257 left the
+      // response between 0 and 0.25 to a straight line, and the fit stopped at 0.254).
+      double below = best.lo, above = best.hi;
+      for (double p : xs) {
+        if (p < x - tol) below = std::max(below, p);
+        if (p > x + tol) above = std::min(above, p);
+      }
+      const double gap_below = x - below, gap_above = above - x;
+      if (std::max(gap_below, gap_above) <= tenth + tol) return std::nullopt;
+      x = std::clamp(gap_above >= gap_below ? x + tenth : x - tenth, best.lo, best.hi);
     }
     for (double p : xs) {
       if (std::abs(p - x) < tol) return std::nullopt;
@@ -757,6 +784,56 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       out.notes.push_back(fmt::format("jackknife over {} features and the force history: leaving one out moves the fitted value by a "
                                       "standard error of {:.3g} {}, added in quadrature to the Δχ² interval",
                                       theta.size() - 1, se, best.unit));
+    }
+  }
+  // The values run carry their own seeds' noise, which the Δχ² interval does not see: two
+  // values run close together with a seed or two each can give the surrogate a steep, spurious
+  // curvature between them (peer-01: 0.2534–0.2549 between runs at 0.25 and 0.257). A parametric
+  // bootstrap redraws every evaluation — each feature mean by N(0, s_f²/k), the force history by
+  // one N(0, 1)·√(var_t/k) offset per residual window (the seeds' scatter is correlated in time)
+  // — refits, and adds the standard deviation of the refitted values in quadrature to each side.
+  // A fixed generator seed keeps the diagnosis deterministic.
+  if (!best.discrete && pts.size() >= 2) {
+    std::vector<design::Evaluation> base;
+    for (const auto& p : pts) {
+      if (!p.features.empty()) {
+        base.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size())});
+      }
+    }
+    std::vector<double> sd_f(out.before.size(), 0.0);
+    for (std::size_t i = 0; i < out.before.size(); ++i) {
+      const auto it = std::find(stats.names.begin(), stats.names.end(), out.before[i].name);
+      if (it != stats.names.end()) sd_f[i] = stats.sd[static_cast<std::size_t>(it - stats.names.begin())];
+    }
+    std::mt19937_64 rng(0x5eed5eedULL);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    constexpr int draws = 100;
+    std::vector<double> theta;
+    std::vector<double> z(windows);
+    for (int d = 0; d < draws; ++d) {
+      auto ev = base;
+      for (auto& e : ev) {
+        for (std::size_t f = 0; f < e.feature_means.size() && f < sd_f.size(); ++f) {
+          const double draw = normal(rng);
+          if (std::isfinite(e.feature_means[f])) e.feature_means[f] += draw * sd_f[f] / std::sqrt(e.seeds);
+        }
+        for (auto& x : z) x = normal(rng);
+        for (std::size_t t = 0; t < std::min(e.series.size(), n); ++t) {
+          if (window_of[t] >= 0) e.series[t] += z[static_cast<std::size_t>(window_of[t])] * std::sqrt(var_t[t] / e.seeds);
+        }
+      }
+      theta.push_back(design::misfit_minimum(design::interpolated_misfit(std::move(ev), chi2_of_means), nu, best.lo, best.hi).value);
+    }
+    const double mean = std::accumulate(theta.begin(), theta.end(), 0.0) / draws;
+    double ss = 0.0;
+    for (double t : theta) ss += (t - mean) * (t - mean);
+    const double sd = std::sqrt(ss / (draws - 1));
+    if (sd > 0.0) {
+      if (sel.lo > best.lo) sel.lo = std::max(best.lo, sel.value - std::hypot(sel.value - sel.lo, sd));
+      if (sel.hi < best.hi) sel.hi = std::min(best.hi, sel.value + std::hypot(sel.hi - sel.value, sd));
+      out.notes.push_back(fmt::format("bootstrap over the runs' seeds ({} redraws of every value run): the fitted value scatters by "
+                                      "{:.3g} {} (s.d.), added in quadrature to the interval",
+                                      draws, sd, best.unit));
     }
   }
   // An evaluated value within a quarter of the interval of the minimum is as good a fit as the
