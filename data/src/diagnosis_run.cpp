@@ -468,6 +468,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (out.t_s[t] > from && out.t_s[t] <= from + o.window_s) window_of[t] = static_cast<int>(windows);
     }
   }
+  // The ensemble's seed scatter of each compared feature (0 where the ensemble has none).
+  std::vector<double> sd_f(out.before.size(), 0.0);
+  for (std::size_t i = 0; i < out.before.size(); ++i) {
+    const auto it = std::find(stats.names.begin(), stats.names.end(), out.before[i].name);
+    if (it != stats.names.end()) sd_f[i] = stats.sd[static_cast<std::size_t>(it - stats.names.begin())];
+  }
   // `means` the features' means over k seeds, `series` the mean force history; `left_out` a
   // feature's index, or means.size() for the force history, that does not count (the jackknife
   // of the fit), or none.
@@ -475,8 +481,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     double s = 0.0;
     for (std::size_t i = 0; i < means.size(); ++i) {
       if (i == left_out || !std::isfinite(out.before[i].z) || !std::isfinite(means[i])) continue;
-      const auto it = std::find(stats.names.begin(), stats.names.end(), out.before[i].name);
-      const double sd = stats.sd[static_cast<std::size_t>(it - stats.names.begin())];
+      const double sd = sd_f[i];
       const double floor = design::resolution_floor(means[i]);
       const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
       s += (rec_features[i].value - means[i]) * (rec_features[i].value - means[i]) / v;
@@ -691,14 +696,17 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // The fit's surrogate (design::interpolated_misfit): peer-02 showed why not a parabola through
   // χ², which fell 80-fold from μ = 0 to 0.5 and rose sixfold to 1.0; the parabola's vertex lay
   // at 0.75, between two values each ten times worse than 0.5.
-  const auto surrogate = [&](std::size_t left_out = none_left_out) {
+  const auto evaluations = [&] {
     std::vector<design::Evaluation> ev;
     for (const auto& p : pts) {
       if (!p.features.empty()) {
         ev.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size())});
       }
     }
-    return design::interpolated_misfit(std::move(ev), [&](const std::vector<double>& m, const std::vector<double>& ser, double k) {
+    return ev;
+  };
+  const auto surrogate = [&](std::size_t left_out = none_left_out) {
+    return design::interpolated_misfit(evaluations(), [&](const std::vector<double>& m, const std::vector<double>& ser, double k) {
       return chi2_without(m, ser, k, left_out);
     });
   };
@@ -767,6 +775,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // jackknife standard error of those values, √((m−1)/m·Σ(θ₋f − θ̄)²), is added in quadrature
   // to each side. Features that disagree — a model that differs from the recording's in form,
   // not only by its parameter — widen the interval.
+  // Each side of the interval, unless it is open to the bound, widened by sd in quadrature.
+  const auto widen = [&](double sd) {
+    if (sel.lo > best.lo) sel.lo = std::max(best.lo, sel.value - std::hypot(sel.value - sel.lo, sd));
+    if (sel.hi < best.hi) sel.hi = std::min(best.hi, sel.value + std::hypot(sel.hi - sel.value, sd));
+  };
   if (!best.discrete && pts.size() >= 2) {
     std::vector<double> theta;
     for (std::size_t f = 0; f <= out.before.size(); ++f) {
@@ -779,8 +792,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (double t : theta) ss += (t - mean) * (t - mean);
     const double se = m > 1.0 ? std::sqrt((m - 1.0) / m * ss) : 0.0;
     if (se > 0.0) {
-      if (sel.lo > best.lo) sel.lo = std::max(best.lo, sel.value - std::hypot(sel.value - sel.lo, se));
-      if (sel.hi < best.hi) sel.hi = std::min(best.hi, sel.value + std::hypot(sel.hi - sel.value, se));
+      widen(se);
       out.notes.push_back(fmt::format("jackknife over {} features and the force history: leaving one out moves the fitted value by a "
                                       "standard error of {:.3g} {}, added in quadrature to the Δχ² interval",
                                       theta.size() - 1, se, best.unit));
@@ -794,17 +806,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // — refits, and adds the standard deviation of the refitted values in quadrature to each side.
   // A fixed generator seed keeps the diagnosis deterministic.
   if (!best.discrete && pts.size() >= 2) {
-    std::vector<design::Evaluation> base;
-    for (const auto& p : pts) {
-      if (!p.features.empty()) {
-        base.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size())});
-      }
-    }
-    std::vector<double> sd_f(out.before.size(), 0.0);
-    for (std::size_t i = 0; i < out.before.size(); ++i) {
-      const auto it = std::find(stats.names.begin(), stats.names.end(), out.before[i].name);
-      if (it != stats.names.end()) sd_f[i] = stats.sd[static_cast<std::size_t>(it - stats.names.begin())];
-    }
+    const auto base = evaluations();
     std::mt19937_64 rng(0x5eed5eedULL);
     std::normal_distribution<double> normal(0.0, 1.0);
     constexpr int draws = 100;
@@ -829,8 +831,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (double t : theta) ss += (t - mean) * (t - mean);
     const double sd = std::sqrt(ss / (draws - 1));
     if (sd > 0.0) {
-      if (sel.lo > best.lo) sel.lo = std::max(best.lo, sel.value - std::hypot(sel.value - sel.lo, sd));
-      if (sel.hi < best.hi) sel.hi = std::min(best.hi, sel.value + std::hypot(sel.hi - sel.value, sd));
+      widen(sd);
       out.notes.push_back(fmt::format("bootstrap over the runs' seeds ({} redraws of every value run): the fitted value scatters by "
                                       "{:.3g} {} (s.d.), added in quadrature to the interval",
                                       draws, sd, best.unit));
