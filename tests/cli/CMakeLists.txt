@@ -98,12 +98,12 @@ add_test(NAME cli:simulate-interrupted
 # The flume-a validation row, as `rampart validate --rows flume-a` runs it: five seeds, each
 # inserted and settled as SCENARIO.md §5 (one test each, so ctest spreads them over the cores),
 # then the comparison with the LIGGGHTS ensemble: every quantity within 2 sigma.
-foreach(seed 1 2 3 4 5)
+foreach(seed 1 2 3 4 5 6 7 8 9 10)
   rampart_cli_test(validation-flume-a-seed-${seed} 0 "flume-a: done \\(seed ${seed}, 8000 particles, 62500 steps"
     ARGS simulate flume-a --seed ${seed} --out validation-runs/flume-a/seed-${seed} --threads 1 --quiet)
   set_tests_properties(cli:validation-flume-a-seed-${seed} PROPERTIES FIXTURES_SETUP flume_a_runs)
 endforeach()
-rampart_cli_test(validation-flume-a 0 "flume-a \\(5 seeds\\): pass.*wrote validation.md"
+rampart_cli_test(validation-flume-a 0 "flume-a \\(10 seeds\\): pass.*wrote validation.md"
   ARGS validate --rows flume-a --runs validation-runs --results validation-results --doc validation.md)
 set_tests_properties(cli:validation-flume-a PROPERTIES FIXTURES_REQUIRED flume_a_runs)
 rampart_cli_test(validate-unknown-row 2 "--rows flume-b: no row 'flume-b'; allowed: flume-a, flume-a-peer-packing" ARGS validate --rows flume-b)
