@@ -95,7 +95,7 @@ add_test(NAME cli:simulate-interrupted
           -DRC=130 "-DREGEX=flume-a-peer-packing: PARTIAL.*partial: interrupted at t = "
           -DPRESENT=sim-interrupted/summary.json "-DWORK=${work}" -P ${run})
 
-# The flume-a validation row, as `rampart validate --rows flume-a` runs it: five seeds, each
+# The flume-a validation row, as `rampart validate --rows flume-a` runs it: ten seeds, each
 # inserted and settled as SCENARIO.md §5 (one test each, so ctest spreads them over the cores),
 # then the comparison with the LIGGGHTS ensemble: every quantity within 2 sigma.
 foreach(seed 1 2 3 4 5 6 7 8 9 10)
