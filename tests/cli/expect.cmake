@@ -22,10 +22,15 @@ endif()
 if(PRESENT AND NOT EXISTS "${WORK}/${PRESENT}")
   message(FATAL_ERROR "${PRESENT} was not written")
 endif()
-if(ABSENT OR PRESENT)
-  file(GLOB leftovers "${WORK}/*.tmp.*")
+# Temporary files of this test's own outputs (the atomic writer's "<path>.tmp.<pid>", for the
+# named file and the files written beside it under its stem). Not every *.tmp.* in WORK: tests run
+# in parallel there, and another test's file being written is not this one's leftover.
+foreach(named ${ABSENT} ${PRESENT})
+  get_filename_component(stem "${named}" NAME_WLE)
+  get_filename_component(dir "${named}" DIRECTORY)
+  file(GLOB leftovers "${WORK}/${dir}/${stem}*.tmp.*")
   if(leftovers)
     message(FATAL_ERROR "temporary files left behind: ${leftovers}")
   endif()
-endif()
+endforeach()
 message(STATUS "ok: ${flat}")

@@ -77,7 +77,7 @@ TEST_CASE("validation rows: each tolerance passes inside and misses outside, wit
 TEST_CASE("the embedded validation plan names its scenarios, and a bad plan is an error") {
   const auto plan = data::load_validation_plan();
   CHECK(plan.front().case_name == "flume-a");
-  CHECK(plan.front().seeds == 5);
+  CHECK(plan.front().seeds == 10);  // the CI row: ten seeds (docs/validation-notes.md)
   CHECK_THROWS_AS(data::parse_validation_plan("[[row]]\ncase = \"x\"\n", "p.toml"), InputError);
   CHECK_THROWS_WITH_AS(data::parse_validation_plan("[[row]]\ncase = \"x\"\nscenario = \"y\"\nchecks = [ { key = \"F\" } ]\n", "p.toml"),
                        doctest::Contains("needs mean and sd, value, or range"), InputError);
