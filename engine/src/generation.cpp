@@ -102,8 +102,7 @@ std::vector<double> sample_radii(const SizeDistribution& d, std::size_t n, std::
       // Number fraction of a class ∝ mass fraction / mean particle volume of the class.
       std::vector<double> weight(f.size());
       for (std::size_t c = 0; c < f.size(); ++c) {
-        const double d3 = (std::pow(b[c + 1], 4) - std::pow(b[c], 4)) / (4.0 * (b[c + 1] - b[c]));  // mean of d³
-        weight[c] = f[c] / d3;
+        weight[c] = f[c] / mean_d3(b[c], b[c + 1]);
       }
       const double wsum = std::accumulate(weight.begin(), weight.end(), 0.0);
       std::size_t k = 0;
