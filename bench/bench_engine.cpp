@@ -3,7 +3,7 @@
 // settled packing), each on 1 and 2 threads; (c) the cost per particle-step from 2 000 to
 // 200 000 particles; and the peak memory per particle. A benchmark, not a test.
 //
-//   bench_engine [all|bed|flume|scaling] [--flume-steps N]
+//   bench_engine [all|bed|flume|scaling] [--flume-steps N] [--threads N]  (N: only that thread count)
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include <rampart/engine/generation.h>
 #include <rampart/engine/simulation.h>
@@ -92,15 +93,18 @@ void report(const char* name, int threads, std::size_t particles, std::uint64_t 
 int main(int argc, char** argv) {
   std::string what = "all";
   std::uint64_t flume_steps = 62500;
+  std::vector<int> thread_counts{1, 2};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--flume-steps") && i + 1 < argc) {
       flume_steps = std::stoull(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
+      thread_counts = {std::stoi(argv[++i])};
     } else {
       what = argv[i];
     }
   }
   if (what == "all" || what == "bed") {
-    for (int threads : {1, 2}) {
+    for (int threads : thread_counts) {
       auto sim = poured_bed(10000, threads);
       const auto t0 = std::chrono::steady_clock::now();
       sim.step(2500);
@@ -108,7 +112,7 @@ int main(int argc, char** argv) {
     }
   }
   if (what == "all" || what == "flume") {
-    for (int threads : {1, 2}) {
+    for (int threads : thread_counts) {
       // The embedded scenario flume-a-peer-packing: SCENARIO.md from the peer's settled packing.
       auto sim = Simulation::create(data::build_simulation_spec(data::load_scenario("flume-a-peer-packing"), 1, threads));
       const auto t0 = std::chrono::steady_clock::now();
@@ -118,8 +122,11 @@ int main(int argc, char** argv) {
       const auto& f = sim.wall_samples(sim.wall("barrier"));
       double peak = 0;
       for (const auto& s : f) peak = std::max(peak, s.force.x);
-      std::printf("  flume-a check: barrier samples=%zu peak_Fx_N=%.3f final_Fx_N=%.3f particles_left=%zu\n", f.size(), peak,
-                  f.empty() ? 0.0 : f.back().force.x, sim.particles().size());
+      // The sum of the positions tells two builds' trajectories apart to the last bit.
+      double sum_x = 0.0;
+      for (std::size_t i = 0; i < sim.particles().size(); ++i) sum_x += sim.particles().x[i] + sim.particles().z[i];
+      std::printf("  flume-a check: barrier samples=%zu peak_Fx_N=%.3f final_Fx_N=%.3f particles_left=%zu sum_xz_m=%.17g\n",
+                  f.size(), peak, f.empty() ? 0.0 : f.back().force.x, sim.particles().size(), sum_x);
     }
   }
   if (what == "all" || what == "scaling") {
