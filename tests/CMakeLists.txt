@@ -30,7 +30,9 @@ add_executable(rampart_tests
   engine/test_geometry.cpp
   engine/test_more_laws.cpp
 )
-target_link_libraries(rampart_tests PRIVATE rampart::reports rampart::data rampart::design doctest::doctest fmt::fmt)
+find_package(OpenMP REQUIRED)  # the engine's determinism test runs it inside a parallel region
+target_link_libraries(rampart_tests PRIVATE rampart::reports rampart::data rampart::design doctest::doctest fmt::fmt
+                                            OpenMP::OpenMP_CXX)
 rampart_configure_target(rampart_tests)
 target_compile_definitions(rampart_tests PRIVATE RAMPART_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Several test processes share the 2 cores: OpenMP threads must not spin while they wait.

@@ -184,8 +184,9 @@ void Simulation::State::rebuild_neighbors() {
   const double per_particle = n_old ? static_cast<double>(old_pairs) / static_cast<double>(n_old) : 8.0;
 #pragma omp parallel num_threads(threads)
   {
-    const int t = omp_get_thread_num();
-    const std::size_t lo = n * t / threads, hi = n * (t + 1) / threads;
+    // The team OpenMP gives, which may be smaller than asked for (OMP_THREAD_LIMIT, nesting).
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    const std::size_t lo = n * t / team, hi = n * (t + 1) / team;
     auto& mine = found[t];
     mine.reserve(static_cast<std::size_t>(1.1 * per_particle * static_cast<double>(hi - lo)) + 64);
     for (std::size_t i = lo; i < hi; ++i) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <doctest/doctest.h>
+#include <omp.h>
 #include <rampart/engine/error.h>
 #include <rampart/engine/generation.h>
 #include <rampart/engine/random.h>
@@ -169,13 +170,26 @@ TEST_CASE("a settled column puts its weight on the base; frictional side walls c
   CHECK(frictional > 0.3 * weight2);
 }
 
-TEST_CASE("the same set-up gives the same result bit for bit, on 1 and on 2 threads") {
-  std::vector<double> a, b, c;
+TEST_CASE("the same set-up gives the same result bit for bit, on 1, 2 and 3 threads, and when OpenMP gives fewer") {
+  // 400 spheres make about 16 pair blocks: each thread's run of blocks ends inside the column,
+  // so partners whose pairs span two runs (their reactions deferred) are part of the check.
+  std::vector<double> a, b, c, d, e;
   column_base_force(0.3, 2, &a, 0.2);
   column_base_force(0.3, 2, &b, 0.2);
   column_base_force(0.3, 1, &c, 0.2);
+  column_base_force(0.3, 3, &d, 0.2);
   CHECK(a == b);
   CHECK(a == c);
+  CHECK(a == d);
+  // Called from inside a parallel region (nesting off), every region of the engine gets a team
+  // of one, fewer than the two asked for: the neighbour search and the runs of pair blocks must
+  // still cover every particle.
+  omp_set_max_active_levels(1);
+#pragma omp parallel num_threads(2)
+  {
+    if (omp_get_thread_num() == 0) column_base_force(0.3, 2, &e, 0.2);
+  }
+  CHECK(a == e);
 }
 
 TEST_CASE("bad parameters are rejected before any step runs, naming law, parameter and bound") {
