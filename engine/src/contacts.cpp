@@ -1,8 +1,8 @@
 // The force passes of one step. Pairs are processed in fixed blocks of slots, walls in fixed
 // blocks of particles; each block fills a ContactBatch, the contact model runs its laws over
-// it, and the results are scattered to per-slot arrays (pairs) or straight to the particles of
-// the block (walls). Each particle then sums its own contributions in a fixed order, so the
-// result is the same bit for bit whatever the number of threads.
+// it, and the results are scattered: to the pair's owner, to the partner's reaction sums, or
+// straight to the particles of the block (walls). Every particle's contributions are summed in
+// a fixed order, so the result is the same bit for bit whatever the number of threads.
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -18,118 +18,127 @@ void Simulation::State::compute_forces() {
   const std::size_t n = p.size();
   const int stride = pair_model.history_stride();
   const double ly = spec.domain_max.y - spec.domain_min.y;
+  // Adds a reaction to its partner's sums: the force, its torque, then the rolling torque (when
+  // the model has a rolling law) — the order the sums had when the partner gathered them itself.
+  const bool rolling = pair_model.spec().rolling.has_value();
+  const auto add_reaction = [this, rolling](const DeferredReaction& r) {
+    reaction_fx[r.j] += r.f[0], reaction_fy[r.j] += r.f[1], reaction_fz[r.j] += r.f[2];
+    reaction_tx[r.j] += r.t[0], reaction_ty[r.j] += r.t[1], reaction_tz[r.j] += r.t[2];
+    if (rolling) reaction_tx[r.j] += r.m[0], reaction_ty[r.j] += r.m[1], reaction_tz[r.j] += r.m[2];
+  };
   const bool periodic = spec.periodic_y;
-  const bool rolling = !reaction_torque.empty();
   double max_overlap = 0.0;
   std::size_t pair_contacts = 0, wall_contacts = 0;
 
-  const std::size_t pair_blocks = pair_block_start.size() - 1;
 #pragma omp parallel num_threads(threads) reduction(max : max_overlap) reduction(+ : pair_contacts)
   {
-    ContactBatch& b = *batches[omp_get_thread_num()];
-#pragma omp for schedule(dynamic, 2)
-    for (std::size_t blk = 0; blk < pair_blocks; ++blk) {
-      const std::uint32_t owner_begin = pair_block_start[blk], owner_end = pair_block_start[blk + 1];
-      // The block owns these particles' forces: start them from gravity.
-      for (std::uint32_t i = owner_begin; i < owner_end; ++i) {
-        const double mg = p.body[i] < 0 ? p.m[i] : 0.0;  // a clump's weight acts on the clump
-        p.fx[i] = mg * g.x, p.fy[i] = mg * g.y, p.fz[i] = mg * g.z;
-        p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
-      }
-      const std::size_t slot_end = pair_off[owner_end];
-      for (std::size_t chunk = pair_off[owner_begin]; chunk < slot_end; chunk += block_size) {
-      b.n = 0;
-      b.dt = dt;
-      b.wall = false;
-      std::uint32_t slot_of[block_size];
-      const std::size_t end = std::min(slot_end, chunk + block_size);
-      for (std::size_t k = chunk; k < end; ++k) {
-        const std::uint32_t i = pair_i[k], j = pair_j[k];
-        const double dx = p.x[i] - p.x[j], dz = p.z[i] - p.z[j];
-        double dy = p.y[i] - p.y[j];
-        if (periodic) dy -= ly * std::nearbyint(dy / ly);
-        const double rs = p.r[i] + p.r[j];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 >= rs * rs) {
-          if (pair_active[k]) {  // just separated: forget the history
-            pair_active[k] = 0;
-            for (int c = 0; c < stride; ++c) pair_history[k * stride + c] = 0.0;
-          }
-          continue;
-        }
-        pair_active[k] = 1;
-        const std::size_t e = b.n++;
-        slot_of[e] = static_cast<std::uint32_t>(k);
-        const double d = std::sqrt(d2);
-        const double nx = dx / d, ny = dy / d, nz = dz / d;
-        const double delta = rs - d;
-        const double ai = p.r[i] - 0.5 * delta, aj = p.r[j] - 0.5 * delta;
-        b.nx[e] = nx, b.ny[e] = ny, b.nz[e] = nz;
-        b.delta[e] = delta;
-        b.r_eff[e] = p.r[i] * p.r[j] / rs;
-        b.m_eff[e] = p.m[i] * p.m[j] / (p.m[i] + p.m[j]);
-        b.ai[e] = ai, b.aj[e] = aj;
-        // Velocity of i's contact point relative to j's: v + ω × (contact point − centre).
-        const double vrx = p.vx[i] - p.vx[j] - ai * (p.wy[i] * nz - p.wz[i] * ny) - aj * (p.wy[j] * nz - p.wz[j] * ny);
-        const double vry = p.vy[i] - p.vy[j] - ai * (p.wz[i] * nx - p.wx[i] * nz) - aj * (p.wz[j] * nx - p.wx[j] * nz);
-        const double vrz = p.vz[i] - p.vz[j] - ai * (p.wx[i] * ny - p.wy[i] * nx) - aj * (p.wx[j] * ny - p.wy[j] * nx);
-        const double vn = -(vrx * nx + vry * ny + vrz * nz);
-        b.vn[e] = vn;
-        b.vtx[e] = vrx + vn * nx, b.vty[e] = vry + vn * ny, b.vtz[e] = vrz + vn * nz;
-        b.wrx[e] = p.wx[i] - p.wx[j], b.wry[e] = p.wy[i] - p.wy[j], b.wrz[e] = p.wz[i] - p.wz[j];
-        b.history[e] = stride ? &pair_history[k * stride] : nullptr;
-        max_overlap = std::max(max_overlap, delta / std::min(p.r[i], p.r[j]));
-      }
+    const int thread = omp_get_thread_num(), team = omp_get_num_threads();
+    ContactBatch& b = *batches[thread];
+    std::vector<DeferredReaction>* deferred = nullptr;  // the list of the run being processed
+    std::uint32_t slot_of[block_size], owner_of[block_size];
+    // Per contact: d = x_i − x_j and the lever a_j/|d| for the partner's torque.
+    double sep_x[block_size], sep_y[block_size], sep_z[block_size], lever_j[block_size];
+    // The owner's force and torque go to the particle, the partner's reaction to its reaction
+    // sums (or, for a partner whose pairs span two runs, to the run's deferred list).
+    const auto run_batch = [&] {
       pair_contacts += b.n;
       pair_model.apply(b);
       for (std::size_t e = 0; e < b.n; ++e) {
-        const std::size_t k = slot_of[e];
-        const std::uint32_t i = pair_i[k];
+        const std::uint32_t i = owner_of[e], j = pair_j[slot_of[e]];
         const double nx = b.nx[e], ny = b.ny[e], nz = b.nz[e];
         const double ftx = b.ftx[e], fty = b.fty[e], ftz = b.ftz[e];
         const double fx = b.fn[e] * nx + ftx, fy = b.fn[e] * ny + fty, fz = b.fn[e] * nz + ftz;
-        // Torque of the tangential force about each centre: (−a·n) × F_t for both bodies.
+        // Torque of the tangential force about i's centre: (−a_i·n) × F_t.
         const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
         p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
         p.tx[i] += -b.ai[e] * cx + b.mrx[e], p.ty[i] += -b.ai[e] * cy + b.mry[e], p.tz[i] += -b.ai[e] * cz + b.mrz[e];
-        double* rj = &reaction[3 * k];
-        rj[0] = -fx, rj[1] = -fy, rj[2] = -fz;
-        if (rolling) {
-          double* mj = &reaction_torque[3 * k];
-          mj[0] = -b.mrx[e], mj[1] = -b.mry[e], mj[2] = -b.mrz[e];
+        // The reaction −F acts at a_j·n from j's centre: its torque about j is (a_j/|d|)·(d × −F)
+        // (only the tangential part has a moment); the rolling torque's reaction comes after it.
+        const double rx = -fx, ry = -fy, rz = -fz, s = lever_j[e];
+        const double dx = sep_x[e], dy = sep_y[e], dz = sep_z[e];
+        const DeferredReaction r{j, {rx, ry, rz}, {s * (dy * rz - dz * ry), s * (dz * rx - dx * rz), s * (dx * ry - dy * rx)},
+                                 {-b.mrx[e], -b.mry[e], -b.mrz[e]}};
+        if (reaction_shared[j]) {
+          deferred->push_back(r);
+        } else {
+          add_reaction(r);
         }
       }
+      b.n = 0;
+    };
+    b.n = 0;
+    b.dt = dt;
+    b.wall = false;
+    // Each run of blocks is taken by one thread, in order, so that every partner's reactions are
+    // summed in slot order (see reaction_shared). There is one run per configured thread; should
+    // OpenMP give fewer, a thread takes several runs.
+    for (int run = thread; run < threads; run += team) {
+      deferred = &deferred_reactions[run];
+      deferred->clear();
+      for (std::uint32_t blk = run_block_start[run]; blk < run_block_start[run + 1]; ++blk) {
+        const std::uint32_t owner_begin = pair_block_start[blk], owner_end = pair_block_start[blk + 1];
+        // The block owns these particles' forces: start them from gravity.
+        for (std::uint32_t i = owner_begin; i < owner_end; ++i) {
+          const double mg = p.body[i] < 0 ? p.m[i] : 0.0;  // a clump's weight acts on the clump
+          p.fx[i] = mg * g.x, p.fy[i] = mg * g.y, p.fz[i] = mg * g.z;
+          p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
+        }
+        for (std::uint32_t i = owner_begin; i < owner_end; ++i) {
+          for (std::uint32_t k = pair_off[i], k_end = pair_off[i + 1]; k < k_end; ++k) {
+            const std::uint32_t j = pair_j[k];
+            const double dx = p.x[i] - p.x[j], dz = p.z[i] - p.z[j];
+            double dy = p.y[i] - p.y[j];
+            if (periodic) dy -= ly * std::nearbyint(dy / ly);
+            const double rs = p.r[i] + p.r[j];
+            const double d2 = dx * dx + dy * dy + dz * dz;
+            if (d2 >= rs * rs) {
+              if (pair_active[k]) {  // just separated: forget the history
+                pair_active[k] = 0;
+                for (int c = 0; c < stride; ++c) pair_history[k * stride + c] = 0.0;
+              }
+              continue;
+            }
+            pair_active[k] = 1;
+            const std::size_t e = b.n++;
+            slot_of[e] = k;
+            owner_of[e] = i;
+            const double d = std::sqrt(d2);
+            const double nx = dx / d, ny = dy / d, nz = dz / d;
+            const double delta = rs - d;
+            const double ai = p.r[i] - 0.5 * delta, aj = p.r[j] - 0.5 * delta;
+            b.nx[e] = nx, b.ny[e] = ny, b.nz[e] = nz;
+            b.delta[e] = delta;
+            b.r_eff[e] = p.r[i] * p.r[j] / rs;
+            b.m_eff[e] = p.m[i] * p.m[j] / (p.m[i] + p.m[j]);
+            b.a_contact[e] = std::sqrt(b.r_eff[e] * delta);
+            sep_x[e] = dx, sep_y[e] = dy, sep_z[e] = dz;
+            // a_j/|d|: the lever a_j = r_j − δ/2 with δ = r_i + r_j − |d|, over |d| to scale d to a_j·n.
+            lever_j[e] = 0.5 * (p.r[j] - p.r[i] + d) / d;
+            b.ai[e] = ai, b.aj[e] = aj;
+            // Velocity of i's contact point relative to j's: v + ω × (contact point − centre).
+            const double vrx = p.vx[i] - p.vx[j] - ai * (p.wy[i] * nz - p.wz[i] * ny) - aj * (p.wy[j] * nz - p.wz[j] * ny);
+            const double vry = p.vy[i] - p.vy[j] - ai * (p.wz[i] * nx - p.wx[i] * nz) - aj * (p.wz[j] * nx - p.wx[j] * nz);
+            const double vrz = p.vz[i] - p.vz[j] - ai * (p.wx[i] * ny - p.wy[i] * nx) - aj * (p.wx[j] * ny - p.wy[j] * nx);
+            const double vn = -(vrx * nx + vry * ny + vrz * nz);
+            b.vn[e] = vn;
+            b.vtx[e] = vrx + vn * nx, b.vty[e] = vry + vn * ny, b.vtz[e] = vrz + vn * nz;
+            b.wrx[e] = p.wx[i] - p.wx[j], b.wry[e] = p.wy[i] - p.wy[j], b.wrz[e] = p.wz[i] - p.wz[j];
+            b.history[e] = stride ? &pair_history[static_cast<std::size_t>(k) * stride] : nullptr;
+            if (delta > max_overlap * std::min(p.r[i], p.r[j])) max_overlap = delta / std::min(p.r[i], p.r[j]);
+            if (b.n == block_size) run_batch();
+          }
+        }
       }
+      run_batch();  // the run's last contacts, before the next run's list is chosen
     }
+    // A batch may span the blocks of a run (each owner's forces were started from gravity in
+    // its own block before any of its contacts is scattered); the laws act contact by contact,
+    // so where a batch ends does not change any result.
   }
-
-  // Each particle adds the reactions of the pairs in which it is the second, in slot order. The
-  // reaction −F acts at the contact point, a_j·n from j's centre (n from j to i, as in the pair
-  // pass): its torque about j is a_j·(n × −F); the tangential part alone has a moment, so this
-  // is the pair pass's −a_j·(n × F_t).
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t j = 0; j < n; ++j) {
-    double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
-    for (std::uint32_t q = rev_off[j]; q < rev_off[j + 1]; ++q) {
-      const std::uint32_t k = rev_slot[q];
-      if (!pair_active[k]) continue;
-      const std::uint32_t i = pair_i[k];
-      const double dx = p.x[i] - p.x[j], dz = p.z[i] - p.z[j];
-      double dy = p.y[i] - p.y[j];
-      if (periodic) dy -= ly * std::nearbyint(dy / ly);
-      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-      // a_j/d: the lever a_j = r_j − δ/2 with δ = r_i + r_j − d, over d to scale (dx, dy, dz) to a_j·n.
-      const double s = 0.5 * (p.r[j] - p.r[i] + d) / d;
-      const double* rj = &reaction[3 * k];
-      fx += rj[0], fy += rj[1], fz += rj[2];
-      tx += s * (dy * rj[2] - dz * rj[1]), ty += s * (dz * rj[0] - dx * rj[2]), tz += s * (dx * rj[1] - dy * rj[0]);
-      if (rolling) {
-        const double* mj = &reaction_torque[3 * k];
-        tx += mj[0], ty += mj[1], tz += mj[2];
-      }
-    }
-    p.fx[j] += fx, p.fy[j] += fy, p.fz[j] += fz;
-    p.tx[j] += tx, p.ty[j] += ty, p.tz[j] += tz;
+  // The partners whose pairs span runs: their reactions in run order, which is slot order, so
+  // each is the same sum as on one thread.
+  for (const auto& list : deferred_reactions) {
+    for (const auto& r : list) add_reaction(r);
   }
 
   // Walls, per block of particles: forces go to the block's own particles; the wall's share is
@@ -148,6 +157,13 @@ void Simulation::State::compute_forces() {
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t blk = 0; blk < particle_blocks; ++blk) {
       const std::size_t begin = blk * block_size, end = std::min(n, begin + block_size);
+      // The reactions of the pairs in which these particles are the partner join their own
+      // contact forces, and the sums are emptied for the next step.
+      for (std::size_t i = begin; i < end; ++i) {
+        p.fx[i] += reaction_fx[i], p.fy[i] += reaction_fy[i], p.fz[i] += reaction_fz[i];
+        p.tx[i] += reaction_tx[i], p.ty[i] += reaction_ty[i], p.tz[i] += reaction_tz[i];
+        reaction_fx[i] = reaction_fy[i] = reaction_fz[i] = reaction_tx[i] = reaction_ty[i] = reaction_tz[i] = 0.0;
+      }
       Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
       double r_max = 0.0;
       for (std::size_t i = begin; i < end; ++i) {
@@ -194,6 +210,7 @@ void Simulation::State::compute_forces() {
           b.delta[e] = h.delta;
           b.r_eff[e] = p.r[i];
           b.m_eff[e] = p.m[i];
+          b.a_contact[e] = std::sqrt(p.r[i] * h.delta);
           b.ai[e] = ai, b.aj[e] = 0.0;
           const double vrx = p.vx[i] - ai * (p.wy[i] * nz - p.wz[i] * ny);
           const double vry = p.vy[i] - ai * (p.wz[i] * nx - p.wx[i] * nz);
@@ -203,7 +220,7 @@ void Simulation::State::compute_forces() {
           b.vtx[e] = vrx + vn * nx, b.vty[e] = vry + vn * ny, b.vtz[e] = vrz + vn * nz;
           b.wrx[e] = p.wx[i], b.wry[e] = p.wy[i], b.wrz[e] = p.wz[i];
           b.history[e] = ws ? &wall.history[i * ws] : nullptr;
-          max_overlap = std::max(max_overlap, h.delta / p.r[i]);
+          if (h.delta > max_overlap * p.r[i]) max_overlap = h.delta / p.r[i];
         }
         };
         switch (wall.g.shape) {

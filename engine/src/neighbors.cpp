@@ -44,17 +44,19 @@ void Simulation::State::rebuild_neighbors() {
     for (std::size_t k = 0; k < pair_j.size(); ++k) active += pair_active[k];
     old_contacts.reserve(active);
     old_history.reserve(active * static_cast<std::size_t>(stride));
-    for (std::size_t k = 0; k < pair_j.size(); ++k) {
-      if (pair_active[k] && !row_is_zero(&pair_history[k * stride], stride)) {
-        old_contacts.push_back({p.id[pair_i[k]], p.id[pair_j[k]]});
-        old_history.insert(old_history.end(), &pair_history[k * stride], &pair_history[k * stride] + stride);
+    for (std::size_t i = 0; i + 1 < pair_off.size(); ++i) {
+      for (std::size_t k = pair_off[i]; k < pair_off[i + 1]; ++k) {
+        if (pair_active[k] && !row_is_zero(&pair_history[k * stride], stride)) {
+          old_contacts.push_back({p.id[i], p.id[pair_j[k]]});
+          old_history.insert(old_history.end(), &pair_history[k * stride], &pair_history[k * stride] + stride);
+        }
       }
     }
   }
   // The old list's arrays are not needed past this point: freed now, so that they do not
   // coexist with the new ones at the peak of the rebuild (docs/benchmarks.md, memory).
   const std::size_t old_pairs = pair_j.size();
-  pair_history = {}, pair_i = {}, pair_j = {}, rev_slot = {}, reaction = {}, reaction_torque = {}, pair_active = {};
+  pair_history = {}, pair_j = {}, pair_active = {};
 
   // Keep the particles inside the domain; wrap the periodic direction.
   std::vector<std::uint32_t> keep;
@@ -200,7 +202,6 @@ void Simulation::State::rebuild_neighbors() {
   for (std::size_t i = 0; i < n; ++i) pair_off[i + 1] = pair_off[i] + count[i];
   count = {};
   const std::size_t n_pairs = pair_off[n];
-  pair_i.resize(n_pairs);
   pair_j.resize(n_pairs);
   {
     std::size_t k = 0;
@@ -209,10 +210,6 @@ void Simulation::State::rebuild_neighbors() {
       k += mine.size();
       mine = {};
     }
-  }
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = pair_off[i]; k < pair_off[i + 1]; ++k) pair_i[k] = static_cast<std::uint32_t>(i);
   }
 
   // Histories follow their pairs: each old contact is looked up by its particle ids in the
@@ -244,18 +241,6 @@ void Simulation::State::rebuild_neighbors() {
     }
   }
 
-  // Reverse index: the slots in which each particle is the second of the pair.
-  rev_off.assign(n + 1, 0);
-  for (std::size_t k = 0; k < n_pairs; ++k) ++rev_off[pair_j[k] + 1];
-  for (std::size_t i = 0; i < n; ++i) rev_off[i + 1] += rev_off[i];
-  rev_slot.resize(n_pairs);
-  {
-    std::vector<std::uint32_t> fill(rev_off.begin(), rev_off.end() - 1);
-    for (std::size_t k = 0; k < n_pairs; ++k) rev_slot[fill[pair_j[k]]++] = static_cast<std::uint32_t>(k);
-  }
-  // Reactions are read only where the slot is in contact (pair_active).
-  reaction.resize(3 * n_pairs);
-  if (pair_model.spec().rolling) reaction_torque.resize(3 * n_pairs);
   // Pair blocks: runs of owner particles whose slots fit one ContactBatch (a particle with more
   // slots than a batch holds gets a block of its own and is processed in several batches).
   pair_block_start.clear();
@@ -266,6 +251,29 @@ void Simulation::State::rebuild_neighbors() {
     while (i < n && pair_off[i + 1] - first <= block_size) ++i;
   }
   pair_block_start.push_back(static_cast<std::uint32_t>(n));
+  // One run of blocks per configured thread, and the partners whose pairs span two runs
+  // (simulation_state.h).
+  const std::size_t n_blocks = pair_block_start.size() - 1;
+  run_block_start.assign(threads + 1, 0);
+  for (int t = 0; t <= threads; ++t) run_block_start[t] = static_cast<std::uint32_t>(n_blocks * t / threads);
+  reaction_shared.assign(n, 0);
+  if (threads > 1) {
+    std::vector<std::int32_t> first_run(n, -1);
+    for (int t = 0; t < threads; ++t) {
+      const std::uint32_t owner_begin = pair_block_start[run_block_start[t]];
+      const std::uint32_t owner_end = pair_block_start[run_block_start[t + 1]];
+      for (std::uint32_t k = pair_off[owner_begin]; k < pair_off[owner_end]; ++k) {
+        const std::uint32_t j = pair_j[k];
+        if (first_run[j] < 0) {
+          first_run[j] = t;
+        } else if (first_run[j] != t) {
+          reaction_shared[j] = 1;
+        }
+      }
+    }
+  }
+  deferred_reactions.resize(threads);
+  for (auto* sums : {&reaction_fx, &reaction_fy, &reaction_fz, &reaction_tx, &reaction_ty, &reaction_tz}) sums->assign(n, 0.0);
   x_ref = p.x;
   y_ref = p.y;
   z_ref = p.z;

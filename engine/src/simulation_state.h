@@ -78,16 +78,25 @@ struct Simulation::State {
   double skin = 0, cell_size = 0;
   int ncx = 1, ncy = 1, ncz = 1;
   Vec3 grid_min;
-  std::vector<std::uint32_t> pair_off, pair_i, pair_j;  // slot k: pair (pair_i[k], pair_j[k]), i < j
-  std::vector<std::uint32_t> rev_off, rev_slot;         // slots where a particle is the j of the pair
+  // Slot k of owner i (pair_off[i] ≤ k < pair_off[i+1]) holds the pair (i, pair_j[k]), i < j.
+  std::vector<std::uint32_t> pair_off, pair_j;
   std::vector<double> pair_history;                      // pair_model.history_stride() per slot
-  // The owner i of a slot gets its force and torque directly in the pair pass; the reaction
-  // force on j is kept per slot and summed by j afterwards, which rebuilds the torque of that
-  // force from the pair's geometry (positions do not change in between). Only a rolling
-  // torque, which the geometry cannot give, is kept too (and only when the model has one):
-  // 24 bytes a slot instead of 48.
-  std::vector<double> reaction;                          // 3 per slot: the force on j, N
-  std::vector<double> reaction_torque;                   // 3 per slot with a rolling law: the rolling torque on j, N·m
+  // The owner i of a slot gets its force and torque directly in the pair pass; the partner j
+  // gets the reaction in its reaction sums, which join its own forces in the wall pass. The pair
+  // blocks are cut into one run per configured thread, each taken whole and in order by one
+  // thread, so a partner whose pairs all lie in one run gets its reactions in slot order; one
+  // whose pairs span two runs (reaction_shared) has them deferred to the runs' lists and summed
+  // afterwards in run order, which is slot order too: the same sums, bit for bit, on any number
+  // of threads.
+  std::vector<double> reaction_fx, reaction_fy, reaction_fz;  // per particle, N (zero between steps)
+  std::vector<double> reaction_tx, reaction_ty, reaction_tz;  // per particle, N·m
+  std::vector<std::uint8_t> reaction_shared;                  // 1: the particle's pairs span two runs
+  std::vector<std::uint32_t> run_block_start;                 // run t: pair blocks [t], [t+1])
+  struct DeferredReaction {
+    std::uint32_t j;
+    double f[3], t[3], m[3];  // force, the torque of the force, the rolling torque
+  };
+  std::vector<std::vector<DeferredReaction>> deferred_reactions;  // per run
   std::vector<std::uint32_t> pair_block_start;           // first owner particle of each pair block
   std::vector<std::uint8_t> pair_active;                 // 1 where the slot is in contact this step
   std::vector<double> x_ref, y_ref, z_ref;               // positions at the last rebuild

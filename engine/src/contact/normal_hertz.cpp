@@ -13,7 +13,7 @@ class Hertz final : public NormalLaw {
   explicit Hertz(double youngs_eff) : y_(youngs_eff) {}
   void apply(ContactBatch& b) const override {
     for (std::size_t k = 0; k < b.n; ++k) {
-      const double a = std::sqrt(b.r_eff[k] * b.delta[k]);
+      const double a = b.a_contact[k];
       b.kn[k] = (4.0 / 3.0) * y_ * a;
       b.sn[k] = 2.0 * y_ * a;
       b.fn[k] = b.kn[k] * b.delta[k];

@@ -15,7 +15,7 @@ class Mindlin final : public ContactLaw {
   int history_size() const override { return 3; }
   void apply(ContactBatch& b) const override {
     for (std::size_t k = 0; k < b.n; ++k) {
-      tangential_history_step(b, k, g8_ * std::sqrt(b.r_eff[k] * b.delta[k]), mu_, history_offset);
+      tangential_history_step(b, k, g8_ * b.a_contact[k], mu_, history_offset);
     }
   }
 

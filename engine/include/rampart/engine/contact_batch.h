@@ -17,6 +17,7 @@ struct ContactBatch {
   double delta[capacity];       // overlap, m
   double r_eff[capacity];       // R* = R_i R_j/(R_i + R_j) (wall: R_i), m
   double m_eff[capacity];       // m* (wall: m_i), kg
+  double a_contact[capacity];   // √(R*·δ), the Hertzian contact radius, m (filled by the solver: Hertz and Mindlin share it)
   double ai[capacity], aj[capacity];  // centre-to-contact-point distances R − δ/2, m (wall: aj = 0)
   double vn[capacity];          // normal approach speed at the contact point, m/s
   double vtx[capacity], vty[capacity], vtz[capacity];  // tangential relative velocity of i, m/s
