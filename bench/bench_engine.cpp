@@ -125,8 +125,11 @@ int main(int argc, char** argv) {
       // The sum of the positions tells two builds' trajectories apart to the last bit.
       double sum_x = 0.0;
       for (std::size_t i = 0; i < sim.particles().size(); ++i) sum_x += sim.particles().x[i] + sim.particles().z[i];
-      std::printf("  flume-a check: barrier samples=%zu peak_Fx_N=%.3f final_Fx_N=%.3f particles_left=%zu sum_xz_m=%.17g\n",
-                  f.size(), peak, f.empty() ? 0.0 : f.back().force.x, sim.particles().size(), sum_x);
+      std::printf("  flume-a check: barrier samples=%zu peak_Fx_N=%.3f final_Fx_N=%.3f particles_left=%zu sum_xz_m=%.17g "
+                  "neighbour_rebuilds=%llu pair_slots=%zu pair_contacts=%zu\n",
+                  f.size(), peak, f.empty() ? 0.0 : f.back().force.x, sim.particles().size(), sum_x,
+                  static_cast<unsigned long long>(sim.last_step().rebuilds), sim.last_step().pair_slots,
+                  sim.last_step().pair_contacts);
     }
   }
   if (what == "all" || what == "scaling") {

@@ -27,6 +27,15 @@ void Simulation::State::compute_forces() {
     if (rolling) reaction_tx[r.j] += r.m[0], reaction_ty[r.j] += r.m[1], reaction_tz[r.j] += r.m[2];
   };
   const bool periodic = spec.periodic_y;
+  // The arrays of the pair pass as raw pointers: its byte stores (the contact flags) would
+  // otherwise make the compiler reload every array's address after each one.
+  const double *const px = p.x.data(), *const py = p.y.data(), *const pz = p.z.data();
+  const double *const pvx = p.vx.data(), *const pvy = p.vy.data(), *const pvz = p.vz.data();
+  const double *const pwx = p.wx.data(), *const pwy = p.wy.data(), *const pwz = p.wz.data();
+  const double *const pr = p.r.data(), *const pm = p.m.data();
+  const std::uint32_t *const pair_off_ = pair_off.data(), *const pair_j_ = pair_j.data();
+  std::uint8_t* const active = pair_active.data();
+  double* const history = pair_history.data();
   double max_overlap = 0.0;
   std::size_t pair_contacts = 0, wall_contacts = 0;
 
@@ -40,7 +49,42 @@ void Simulation::State::compute_forces() {
     double sep_x[block_size], sep_y[block_size], sep_z[block_size], lever_j[block_size];
     // The owner's force and torque go to the particle, the partner's reaction to its reaction
     // sums (or, for a partner whose pairs span two runs, to the run's deferred list).
+    std::size_t queued = 0;  // contacts found since the last batch ran
+    double sep_d2[block_size];
+    const auto fill_batch = [&] {
+      for (std::size_t e = 0; e < queued; ++e) {
+        const std::uint32_t i = owner_of[e], k = slot_of[e], j = pair_j_[k];
+        const double dx = sep_x[e], dy = sep_y[e], dz = sep_z[e];
+        const double rs = pr[i] + pr[j];
+        const double d = std::sqrt(sep_d2[e]);
+        const double nx = dx / d, ny = dy / d, nz = dz / d;
+        const double delta = rs - d;
+        const double ai = pr[i] - 0.5 * delta, aj = pr[j] - 0.5 * delta;
+        b.nx[e] = nx, b.ny[e] = ny, b.nz[e] = nz;
+        b.delta[e] = delta;
+        b.r_eff[e] = pr[i] * pr[j] / rs;
+        b.m_eff[e] = pm[i] * pm[j] / (pm[i] + pm[j]);
+        b.a_contact[e] = std::sqrt(b.r_eff[e] * delta);
+        // a_j/|d|: the lever a_j = r_j − δ/2 with δ = r_i + r_j − |d|, over |d| to scale d to a_j·n.
+        lever_j[e] = 0.5 * (pr[j] - pr[i] + d) / d;
+        b.ai[e] = ai, b.aj[e] = aj;
+        // Velocity of i's contact point relative to j's: v + ω × (contact point − centre).
+        const double vrx = pvx[i] - pvx[j] - ai * (pwy[i] * nz - pwz[i] * ny) - aj * (pwy[j] * nz - pwz[j] * ny);
+        const double vry = pvy[i] - pvy[j] - ai * (pwz[i] * nx - pwx[i] * nz) - aj * (pwz[j] * nx - pwx[j] * nz);
+        const double vrz = pvz[i] - pvz[j] - ai * (pwx[i] * ny - pwy[i] * nx) - aj * (pwx[j] * ny - pwy[j] * nx);
+        const double vn = -(vrx * nx + vry * ny + vrz * nz);
+        b.vn[e] = vn;
+        b.vtx[e] = vrx + vn * nx, b.vty[e] = vry + vn * ny, b.vtz[e] = vrz + vn * nz;
+        b.wrx[e] = pwx[i] - pwx[j], b.wry[e] = pwy[i] - pwy[j], b.wrz[e] = pwz[i] - pwz[j];
+        b.history[e] = stride ? &history[static_cast<std::size_t>(k) * stride] : nullptr;
+        const double r_min = std::min(pr[i], pr[j]);
+        if (delta > max_overlap * r_min) max_overlap = delta / r_min;
+      }
+      b.n = queued;
+      queued = 0;
+    };
     const auto run_batch = [&] {
+      fill_batch();
       pair_contacts += b.n;
       pair_model.apply(b);
       for (std::size_t e = 0; e < b.n; ++e) {
@@ -84,48 +128,25 @@ void Simulation::State::compute_forces() {
           p.tx[i] = p.ty[i] = p.tz[i] = 0.0;
         }
         for (std::uint32_t i = owner_begin; i < owner_end; ++i) {
-          for (std::uint32_t k = pair_off[i], k_end = pair_off[i + 1]; k < k_end; ++k) {
-            const std::uint32_t j = pair_j[k];
-            const double dx = p.x[i] - p.x[j], dz = p.z[i] - p.z[j];
-            double dy = p.y[i] - p.y[j];
+          const double xi = px[i], yi = py[i], zi = pz[i], ri = pr[i];
+          for (std::uint32_t k = pair_off_[i], k_end = pair_off_[i + 1]; k < k_end; ++k) {
+            const std::uint32_t j = pair_j_[k];
+            const double dx = xi - px[j], dz = zi - pz[j];
+            double dy = yi - py[j];
             if (periodic) dy -= ly * std::nearbyint(dy / ly);
-            const double rs = p.r[i] + p.r[j];
+            const double rs = ri + pr[j];
             const double d2 = dx * dx + dy * dy + dz * dz;
-            if (d2 >= rs * rs) {
-              if (pair_active[k]) {  // just separated: forget the history
-                pair_active[k] = 0;
-                for (int c = 0; c < stride; ++c) pair_history[k * stride + c] = 0.0;
-              }
-              continue;
+            const bool touching = d2 < rs * rs;
+            // Recorded without a branch (about one slot in five is in contact, too irregular
+            // to predict); the geometry is filled for the whole batch when it runs.
+            slot_of[queued] = k, owner_of[queued] = i;
+            sep_x[queued] = dx, sep_y[queued] = dy, sep_z[queued] = dz, sep_d2[queued] = d2;
+            queued += touching;
+            if (active[k] & !touching) [[unlikely]] {  // just separated (rare): forget the history
+              for (int c = 0; c < stride; ++c) history[static_cast<std::size_t>(k) * stride + c] = 0.0;
             }
-            pair_active[k] = 1;
-            const std::size_t e = b.n++;
-            slot_of[e] = k;
-            owner_of[e] = i;
-            const double d = std::sqrt(d2);
-            const double nx = dx / d, ny = dy / d, nz = dz / d;
-            const double delta = rs - d;
-            const double ai = p.r[i] - 0.5 * delta, aj = p.r[j] - 0.5 * delta;
-            b.nx[e] = nx, b.ny[e] = ny, b.nz[e] = nz;
-            b.delta[e] = delta;
-            b.r_eff[e] = p.r[i] * p.r[j] / rs;
-            b.m_eff[e] = p.m[i] * p.m[j] / (p.m[i] + p.m[j]);
-            b.a_contact[e] = std::sqrt(b.r_eff[e] * delta);
-            sep_x[e] = dx, sep_y[e] = dy, sep_z[e] = dz;
-            // a_j/|d|: the lever a_j = r_j − δ/2 with δ = r_i + r_j − |d|, over |d| to scale d to a_j·n.
-            lever_j[e] = 0.5 * (p.r[j] - p.r[i] + d) / d;
-            b.ai[e] = ai, b.aj[e] = aj;
-            // Velocity of i's contact point relative to j's: v + ω × (contact point − centre).
-            const double vrx = p.vx[i] - p.vx[j] - ai * (p.wy[i] * nz - p.wz[i] * ny) - aj * (p.wy[j] * nz - p.wz[j] * ny);
-            const double vry = p.vy[i] - p.vy[j] - ai * (p.wz[i] * nx - p.wx[i] * nz) - aj * (p.wz[j] * nx - p.wx[j] * nz);
-            const double vrz = p.vz[i] - p.vz[j] - ai * (p.wx[i] * ny - p.wy[i] * nx) - aj * (p.wx[j] * ny - p.wy[j] * nx);
-            const double vn = -(vrx * nx + vry * ny + vrz * nz);
-            b.vn[e] = vn;
-            b.vtx[e] = vrx + vn * nx, b.vty[e] = vry + vn * ny, b.vtz[e] = vrz + vn * nz;
-            b.wrx[e] = p.wx[i] - p.wx[j], b.wry[e] = p.wy[i] - p.wy[j], b.wrz[e] = p.wz[i] - p.wz[j];
-            b.history[e] = stride ? &pair_history[static_cast<std::size_t>(k) * stride] : nullptr;
-            if (delta > max_overlap * std::min(p.r[i], p.r[j])) max_overlap = delta / std::min(p.r[i], p.r[j]);
-            if (b.n == block_size) run_batch();
+            active[k] = touching;
+            if (queued == block_size) run_batch();
           }
         }
       }
@@ -266,6 +287,8 @@ void Simulation::State::compute_forces() {
   stats.max_overlap_fraction = max_overlap;
   stats.pair_contacts = pair_contacts;
   stats.wall_contacts = wall_contacts;
+  stats.pair_slots = pair_j.size();
+  stats.rebuilds = rebuilds;
 }
 
 }  // namespace rampart::engine

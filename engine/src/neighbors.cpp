@@ -151,38 +151,67 @@ void Simulation::State::rebuild_neighbors() {
   const double reach = skin;
   static constexpr int ahead[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0},  {-1, -1, 1}, {0, -1, 1}, {1, -1, 1},
                                        {-1, 0, 1}, {0, 0, 1},  {1, 0, 1},  {-1, 1, 1}, {0, 1, 1},   {1, 1, 1}};
-  const auto visit = [&](std::size_t i, auto&& on_pair) {
-    const int cx = std::clamp(static_cast<int>((p.x[i] - grid_min.x) / cs), 0, ncx - 1);
-    const int cy = std::clamp(static_cast<int>((p.y[i] - grid_min.y) / csy), 0, ncy - 1);
-    const int cz = std::clamp(static_cast<int>((p.z[i] - grid_min.z) / cs), 0, ncz - 1);
-    const auto scan = [&](std::size_t c, std::uint32_t first) {
-      for (std::uint32_t j = std::max(first, cell_start[c]); j < cell_start[c + 1]; ++j) {
-        if (p.body[i] >= 0 && p.body[i] == p.body[j]) continue;  // spheres of one clump never touch
-        const double ex = p.x[i] - p.x[j], ez = p.z[i] - p.z[j];
-        double ey = p.y[i] - p.y[j];
-        if (spec.periodic_y) ey -= ly * std::nearbyint(ey / ly);
-        const double lim = p.r[i] + p.r[j] + reach;
-        if (ex * ex + ey * ey + ez * ez < lim * lim) on_pair(j);
-      }
+  // Raw pointers and the owner's values in locals: the pushes of the found pairs would otherwise
+  // make the compiler reload every array's address for each candidate.
+  const double *const px = p.x.data(), *const py = p.y.data(), *const pz = p.z.data(), *const pr = p.r.data();
+  const std::int32_t* const pbody = p.body.data();
+  const std::uint32_t* const cstart = cell_start.data();
+  const bool periodic = spec.periodic_y;
+  // The cells a particle meets: its own (from the next particle on) and the 13 ahead of it.
+  struct Ranges {
+    std::uint32_t begin[14], end[14];
+    int n = 0;
+    std::uint32_t candidates = 0;
+  };
+  const auto ranges_of = [=, g0 = grid_min, gx = ncx, gy = ncy, gz = ncz](std::size_t i) {
+    Ranges rg;
+    const int cx = std::clamp(static_cast<int>((px[i] - g0.x) / cs), 0, gx - 1);
+    const int cy = std::clamp(static_cast<int>((py[i] - g0.y) / csy), 0, gy - 1);
+    const int cz = std::clamp(static_cast<int>((pz[i] - g0.z) / cs), 0, gz - 1);
+    const auto add = [&](std::size_t c, std::uint32_t first) {
+      const std::uint32_t b = std::max(first, cstart[c]), e = cstart[c + 1];
+      if (b >= e) return;
+      rg.begin[rg.n] = b, rg.end[rg.n] = e, ++rg.n;
+      rg.candidates += e - b;
     };
-    scan((static_cast<std::size_t>(cz) * ncy + cy) * ncx + cx, static_cast<std::uint32_t>(i + 1));
+    add((static_cast<std::size_t>(cz) * gy + cy) * gx + cx, static_cast<std::uint32_t>(i + 1));
     for (const auto& o : ahead) {
       const int x = cx + o[0], z = cz + o[2];
       int y = cy + o[1];
-      if (x < 0 || x >= ncx || z < 0 || z >= ncz) continue;
-      if (spec.periodic_y) {
-        y = (y + ncy) % ncy;
-      } else if (y < 0 || y >= ncy) {
+      if (x < 0 || x >= gx || z < 0 || z >= gz) continue;
+      if (periodic) {
+        y = (y + gy) % gy;
+      } else if (y < 0 || y >= gy) {
         continue;
       }
-      scan((static_cast<std::size_t>(z) * ncy + y) * ncx + x, 0);
+      add((static_cast<std::size_t>(z) * gy + y) * gx + x, 0);
     }
+    return rg;
+  };
+  // Writes i's partners within reach to out (room for rg.candidates), in scan order, without a
+  // branch per candidate (a hit is about one candidate in five, too irregular to predict).
+  const auto partners_of = [=](std::size_t i, const Ranges& rg, std::uint32_t* out) {
+    const double xi = px[i], yi = py[i], zi = pz[i], ri = pr[i];
+    const std::int32_t bi = pbody[i];
+    std::uint32_t found = 0;
+    for (int c = 0; c < rg.n; ++c) {
+      for (std::uint32_t j = rg.begin[c]; j < rg.end[c]; ++j) {
+        const double ex = xi - px[j], ez = zi - pz[j];
+        double ey = yi - py[j];
+        if (periodic) ey -= ly * std::nearbyint(ey / ly);
+        const double lim = ri + pr[j] + reach;
+        const bool same_clump = bi >= 0 && bi == pbody[j];  // spheres of one clump never touch
+        out[found] = j;
+        found += static_cast<std::uint32_t>((ex * ex + ey * ey + ez * ez < lim * lim) & !same_clump);
+      }
+    }
+    return found;
   };
   // Each thread scans a contiguous range of particles and keeps its pairs in particle order;
   // the ranges are concatenated in order, so the list does not depend on the thread count.
   std::vector<std::vector<std::uint32_t>> found(threads);
   std::vector<std::uint32_t> count(n);
-  // Reserve from the last list's density so the buffers do not grow by doubling.
+  // Size from the last list's density so the buffers do not grow by doubling.
   const double per_particle = n_old ? static_cast<double>(old_pairs) / static_cast<double>(n_old) : 8.0;
 #pragma omp parallel num_threads(threads)
   {
@@ -190,12 +219,15 @@ void Simulation::State::rebuild_neighbors() {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
     const std::size_t lo = n * t / team, hi = n * (t + 1) / team;
     auto& mine = found[t];
-    mine.reserve(static_cast<std::size_t>(1.1 * per_particle * static_cast<double>(hi - lo)) + 64);
+    mine.resize(static_cast<std::size_t>(1.1 * per_particle * static_cast<double>(hi - lo)) + 64);
+    std::size_t used = 0;
     for (std::size_t i = lo; i < hi; ++i) {
-      const std::size_t before = mine.size();
-      visit(i, [&](std::uint32_t j) { mine.push_back(j); });
-      count[i] = static_cast<std::uint32_t>(mine.size() - before);
+      const Ranges rg = ranges_of(i);
+      if (used + rg.candidates > mine.size()) mine.resize(std::max(2 * mine.size(), used + rg.candidates));
+      count[i] = partners_of(i, rg, mine.data() + used);
+      used += count[i];
     }
+    mine.resize(used);
   }
   cell_start = {};
   pair_off.assign(n + 1, 0);

@@ -41,6 +41,8 @@ struct StepStats {
   double max_overlap_fraction = 0.0;
   std::size_t pair_contacts = 0;
   std::size_t wall_contacts = 0;
+  std::size_t pair_slots = 0;        // pairs in the neighbour list (within the skin)
+  std::uint64_t rebuilds = 0;        // neighbour-list builds since the start
 };
 
 class Simulation {
