@@ -183,7 +183,7 @@ TEST_CASE("the local job runner runs every job once, shares the cores and rethro
   for (int k = 1; k <= 5; ++k) jobs.push_back({"job", [&, k](int t) { sum += k, threads_seen += t; }});
   runner.run_all(jobs);
   CHECK(sum == 15);
-  CHECK(threads_seen == 5);
+  CHECK(threads_seen == 6);  // four side by side on one core each, the fifth alone on both
   jobs.push_back({"bad", [](int) { throw PhysicsError("unstable"); }});
   CHECK_THROWS_WITH_AS(runner.run_all(jobs), "unstable", PhysicsError);
 }

@@ -1,4 +1,9 @@
+#include <algorithm>
+#include <chrono>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -7,7 +12,7 @@
 
 using namespace rampart;
 
-TEST_CASE("the local job runner starts the costliest jobs first and shares the cores") {
+TEST_CASE("the local job runner starts the costliest jobs first, shares the cores and gives leftover runs every core") {
   data::LocalJobRunner one(1);
   std::vector<std::string> started;
   std::vector<data::Job> jobs;
@@ -21,9 +26,37 @@ TEST_CASE("the local job runner starts the costliest jobs first and shares the c
   one.run_all(jobs);
   CHECK(started == std::vector<std::string>{"clumps", "c", "a", "b"});  // equal costs keep their order
 
-  const data::LocalJobRunner two(2);
+  data::LocalJobRunner two(2);
   CHECK(two.threads_per_job(1) == 2);  // one job gets both cores
   CHECK(two.threads_per_job(5) == 1);  // two at a time, one core each
+
+  // Three equal runs on two cores: two at a time on one core each, then the third on both,
+  // after the first two have ended (no core idles beside it). With unequal costs no job waits.
+  std::mutex m;
+  std::vector<std::pair<std::string, int>> log;  // (event, threads)
+  int running = 0, most_running = 0;
+  const auto logged = [&](std::string name) {
+    return [&, name](int threads) {
+      {
+        std::lock_guard lock(m);
+        log.emplace_back(name, threads);
+        most_running = std::max(most_running, ++running);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+      std::lock_guard lock(m);
+      --running;
+      log.emplace_back(name + " end", threads);
+    };
+  };
+  two.run_all({{"s1", logged("s1"), 1.0}, {"s2", logged("s2"), 1.0}, {"s3", logged("s3"), 1.0}});
+  REQUIRE(log.size() == 6);
+  CHECK(most_running == 2);
+  CHECK(log.back() == std::pair<std::string, int>{"s3 end", 2});
+  CHECK(log[4] == std::pair<std::string, int>{"s3", 2});  // started after both others ended
+  for (int k = 0; k < 4; ++k) CHECK(log[static_cast<std::size_t>(k)].second == 1);
+  log.clear();
+  two.run_all({{"long", logged("long"), 2.0}, {"a", logged("a"), 1.0}, {"b", logged("b"), 1.0}});
+  for (const auto& e : log) CHECK(e.second == 1);
 
   std::vector<data::Job> failing{{"ok", [](int) {}, 1.0}, {"bad", [](int) { throw std::runtime_error("run failed"); }, 1.0}};
   CHECK_THROWS_WITH(one.run_all(failing), "run failed");

@@ -2,10 +2,12 @@
 // Independent runs (seeds of a design run, the diagnosis's ensembles) go through one job
 // runner. The local runner uses the machine's cores: as many jobs at once as there are cores
 // (or jobs), each with its share of threads. A cluster runner can implement the same
-// interface later. A job's result depends only on its own inputs and its thread count, which
-// is fixed before any job starts, so the order in which jobs finish never changes a result.
+// interface later. A job's result depends only on its own inputs (the engine gives the same
+// result on any thread count, docs/engine.md), so neither the threads a job gets nor the order
+// in which jobs finish changes a result.
 // Jobs start costliest first (longest-processing-time order), so one long job does not run
-// alone on one core at the end of a batch while the others idle.
+// alone on one core at the end of a batch while the others idle; equal-cost jobs left over
+// when their number is not a multiple of the cores run last, sharing all the cores.
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,7 +25,8 @@ class JobRunner {
   virtual ~JobRunner() = default;
   // Runs every job; the first exception a job throws is rethrown after all have stopped.
   virtual void run_all(const std::vector<Job>& jobs) = 0;
-  // The thread count each of `jobs` jobs gets (the same for every job of one call).
+  // The thread count each of `jobs` jobs of equal cost gets when they start (the leftover
+  // jobs of run_all may get more).
   virtual int threads_per_job(std::size_t jobs) const = 0;
 };
 
