@@ -195,7 +195,7 @@ std::vector<ClumpPlacement> insert_random_clumps(const Vec3& lo, const Vec3& hi,
   for (const auto& c : centres) {
     const double u1 = rng.uniform01(), u2 = rng.uniform01(), u3 = rng.uniform01();
     const double a = std::sqrt(1 - u1), b = std::sqrt(u1), t1 = 2 * std::numbers::pi * u2, t2 = 2 * std::numbers::pi * u3;
-    out.push_back({shape_index, c, {a * std::sin(t1), a * std::cos(t1), b * std::sin(t2), b * std::cos(t2)}, {}});
+    out.push_back({shape_index, c, {a * std::sin(t1), a * std::cos(t1), b * std::sin(t2), b * std::cos(t2)}, {}, {}});
   }
   return out;
 }

@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <omp.h>
 #include <rampart/engine/error.h>
 
 #include "simulation_state.h"
@@ -58,18 +57,44 @@ void Simulation::State::rebuild_neighbors() {
   const std::size_t old_pairs = pair_j.size();
   pair_history = {}, pair_j = {}, pair_active = {};
 
+  const auto in_domain = [&](double x, double y, double z) {
+    return x >= dmin.x && x <= dmax.x && y >= dmin.y && y <= dmax.y && z >= dmin.z && z <= dmax.z && std::isfinite(x + y + z);
+  };
+  // A clump goes with its centre of mass: it leaves the domain (all its members are deleted)
+  // when the centre does. Across a periodic width its centre is wrapped and its members placed
+  // around it, so they may lie outside the width by less than the clump's size — within the
+  // edge cell, where the wrapped stencil and the minimum image find their partners — and keep
+  // the positions the next step gives them (no jump against the reference positions).
+  auto& cl = clumps;
+  for (std::size_t k = 0; k < cl.size(); ++k) {
+    if (!cl.alive[k]) continue;
+    if (spec.periodic_y) {
+      const double shift = ly * std::floor((cl.x[k].y - dmin.y) / ly);
+      if (shift != 0.0) {
+        cl.x[k].y -= shift;
+        for (std::uint32_t id = cl.member_begin[k]; id < cl.member_begin[k + 1]; ++id) p.y[index_of_id[id]] -= shift;
+      }
+    }
+    if (!in_domain(cl.x[k].x, cl.x[k].y, cl.x[k].z)) {
+      cl.alive[k] = 0;
+      deleted += cl.member_begin[k + 1] - cl.member_begin[k];
+      deleted_mass += cl.mass[k];
+    }
+  }
   // Keep the particles inside the domain; wrap the periodic direction.
   std::vector<std::uint32_t> keep;
   keep.reserve(n_old);
   double xlo = 1e300, ylo = 1e300, zlo = 1e300, xhi = -1e300, yhi = -1e300, zhi = -1e300;
   for (std::size_t i = 0; i < n_old; ++i) {
-    if (spec.periodic_y) {
-      p.y[i] -= ly * std::floor((p.y[i] - dmin.y) / ly);
+    const bool member = p.body[i] >= 0;
+    if (member) {
+      if (!cl.alive[p.body[i]]) continue;  // counted with its clump above
+    } else {
+      if (spec.periodic_y) p.y[i] -= ly * std::floor((p.y[i] - dmin.y) / ly);
     }
-    // Clump members are kept whole (deleting a clump that leaves the domain is still to come).
-    const bool inside = p.body[i] >= 0 || (p.x[i] >= dmin.x && p.x[i] <= dmax.x && p.y[i] >= dmin.y &&
-                                           p.y[i] <= dmax.y && p.z[i] >= dmin.z && p.z[i] <= dmax.z);
-    if (!inside || !std::isfinite(p.x[i] + p.y[i] + p.z[i])) {
+    // A member of a clump still in the domain stays (its clump's centre was tested above).
+    const bool inside = member || in_domain(p.x[i], p.y[i], p.z[i]);
+    if (!inside) {
       ++deleted;
       deleted_mass += p.m[i];
       continue;
@@ -158,23 +183,18 @@ void Simulation::State::rebuild_neighbors() {
   const std::uint32_t* const cstart = cell_start.data();
   const bool periodic = spec.periodic_y;
   // The cells a particle meets: its own (from the next particle on) and the 13 ahead of it.
+  // The particles are in cell order, so the 13 ranges are found once per cell, not per particle.
   struct Ranges {
     std::uint32_t begin[14], end[14];
     int n = 0;
     std::uint32_t candidates = 0;
   };
-  const auto ranges_of = [=, g0 = grid_min, gx = ncx, gy = ncy, gz = ncz](std::size_t i) {
+  const auto ahead_of = [=, gx = ncx, gy = ncy, gz = ncz](std::size_t cell) {
     Ranges rg;
-    const int cx = std::clamp(static_cast<int>((px[i] - g0.x) / cs), 0, gx - 1);
-    const int cy = std::clamp(static_cast<int>((py[i] - g0.y) / csy), 0, gy - 1);
-    const int cz = std::clamp(static_cast<int>((pz[i] - g0.z) / cs), 0, gz - 1);
-    const auto add = [&](std::size_t c, std::uint32_t first) {
-      const std::uint32_t b = std::max(first, cstart[c]), e = cstart[c + 1];
-      if (b >= e) return;
-      rg.begin[rg.n] = b, rg.end[rg.n] = e, ++rg.n;
-      rg.candidates += e - b;
-    };
-    add((static_cast<std::size_t>(cz) * gy + cy) * gx + cx, static_cast<std::uint32_t>(i + 1));
+    rg.n = 1;  // slot 0: the particle's own cell, set per particle
+    const int cx = static_cast<int>(cell % static_cast<std::size_t>(gx));
+    const int cy = static_cast<int>(cell / static_cast<std::size_t>(gx) % static_cast<std::size_t>(gy));
+    const int cz = static_cast<int>(cell / (static_cast<std::size_t>(gx) * static_cast<std::size_t>(gy)));
     for (const auto& o : ahead) {
       const int x = cx + o[0], z = cz + o[2];
       int y = cy + o[1];
@@ -184,12 +204,16 @@ void Simulation::State::rebuild_neighbors() {
       } else if (y < 0 || y >= gy) {
         continue;
       }
-      add((static_cast<std::size_t>(z) * gy + y) * gx + x, 0);
+      const std::size_t c = (static_cast<std::size_t>(z) * gy + y) * gx + x;
+      if (cstart[c] >= cstart[c + 1]) continue;
+      rg.begin[rg.n] = cstart[c], rg.end[rg.n] = cstart[c + 1], ++rg.n;
+      rg.candidates += cstart[c + 1] - cstart[c];
     }
     return rg;
   };
-  // Writes i's partners within reach to out (room for rg.candidates), in scan order, without a
-  // branch per candidate (a hit is about one candidate in five, too irregular to predict).
+  // Writes i's partners within reach to out (room for the ranges' candidates), in scan order,
+  // without a branch per candidate (a hit is about one candidate in five, too irregular to
+  // predict).
   const auto partners_of = [=](std::size_t i, const Ranges& rg, std::uint32_t* out) {
     const double xi = px[i], yi = py[i], zi = pz[i], ri = pr[i];
     const std::int32_t bi = pbody[i];
@@ -207,23 +231,33 @@ void Simulation::State::rebuild_neighbors() {
     }
     return found;
   };
-  // Each thread scans a contiguous range of particles and keeps its pairs in particle order;
-  // the ranges are concatenated in order, so the list does not depend on the thread count.
-  std::vector<std::vector<std::uint32_t>> found(threads);
+  // The particles are scanned in chunks taken by the threads as they come free (the dense bed
+  // has more candidates per particle than the dilute flow above it); each chunk keeps its pairs
+  // in particle order and the chunks are joined in order, so the list does not depend on the
+  // thread count.
+  constexpr std::size_t scan_chunk = 256;
+  const std::size_t n_chunks = (n + scan_chunk - 1) / scan_chunk;
+  std::vector<std::vector<std::uint32_t>> found(n_chunks);
   std::vector<std::uint32_t> count(n);
   // Size from the last list's density so the buffers do not grow by doubling.
   const double per_particle = n_old ? static_cast<double>(old_pairs) / static_cast<double>(n_old) : 8.0;
-#pragma omp parallel num_threads(threads)
-  {
-    // The team OpenMP gives, which may be smaller than asked for (OMP_THREAD_LIMIT, nesting).
-    const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    const std::size_t lo = n * t / team, hi = n * (t + 1) / team;
-    auto& mine = found[t];
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (std::size_t chunk = 0; chunk < n_chunks; ++chunk) {
+    const std::size_t lo = chunk * scan_chunk, hi = std::min(n, lo + scan_chunk);
+    auto& mine = found[chunk];
     mine.resize(static_cast<std::size_t>(1.1 * per_particle * static_cast<double>(hi - lo)) + 64);
     std::size_t used = 0;
+    // The cell of particle lo: the last cell that starts at or before it.
+    std::size_t cell = static_cast<std::size_t>(std::upper_bound(cstart, cstart + n_cells + 1, static_cast<std::uint32_t>(lo)) - cstart) - 1;
+    Ranges rg = ahead_of(cell);
     for (std::size_t i = lo; i < hi; ++i) {
-      const Ranges rg = ranges_of(i);
-      if (used + rg.candidates > mine.size()) mine.resize(std::max(2 * mine.size(), used + rg.candidates));
+      if (cstart[cell + 1] <= i) {
+        while (cstart[cell + 1] <= i) ++cell;
+        rg = ahead_of(cell);
+      }
+      rg.begin[0] = static_cast<std::uint32_t>(i + 1), rg.end[0] = cstart[cell + 1];
+      const std::size_t candidates = rg.candidates + (rg.end[0] - rg.begin[0]);
+      if (used + candidates > mine.size()) mine.resize(std::max(2 * mine.size(), used + candidates));
       count[i] = partners_of(i, rg, mine.data() + used);
       used += count[i];
     }
@@ -286,8 +320,25 @@ void Simulation::State::rebuild_neighbors() {
   // One run of blocks per configured thread, and the partners whose pairs span two runs
   // (simulation_state.h).
   const std::size_t n_blocks = pair_block_start.size() - 1;
+  // The runs are cut by cost, not by block count: a slot in contact costs the laws and the
+  // scatter, several times the distance test of one that is not, and the bed at the bottom of
+  // the cell order has far more contacts per slot than the flow above it. The contacts carried
+  // over from the last list are the estimate. Where the runs are cut changes no result.
+  constexpr double contact_cost = 6.0;  // in slot tests (perf: pair test against fill, laws, scatter)
+  std::vector<double> cost_before(n_blocks + 1, 0.0);
+  for (std::size_t blk = 0; blk < n_blocks; ++blk) {
+    const std::uint32_t k0 = pair_off[pair_block_start[blk]], k1 = pair_off[pair_block_start[blk + 1]];
+    std::uint32_t contacts = 0;
+    for (std::uint32_t k = k0; k < k1; ++k) contacts += pair_active[k];
+    cost_before[blk + 1] = cost_before[blk] + static_cast<double>(k1 - k0) + contact_cost * contacts;
+  }
   run_block_start.assign(threads + 1, 0);
-  for (int t = 0; t <= threads; ++t) run_block_start[t] = static_cast<std::uint32_t>(n_blocks * t / threads);
+  for (int t = 1; t < threads; ++t) {
+    const double target = cost_before[n_blocks] * t / threads;
+    run_block_start[t] = static_cast<std::uint32_t>(std::lower_bound(cost_before.begin(), cost_before.end(), target) - cost_before.begin());
+    run_block_start[t] = std::max(run_block_start[t], run_block_start[t - 1]);
+  }
+  run_block_start[threads] = static_cast<std::uint32_t>(n_blocks);
   reaction_shared.assign(n, 0);
   if (threads > 1) {
     std::vector<std::int32_t> first_run(n, -1);

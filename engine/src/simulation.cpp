@@ -46,10 +46,60 @@ Vec3 rotate(const Quat& q, const Vec3& v) {
 
 Vec3 rotate_back(const Quat& q, const Vec3& v) { return rotate({q[0], -q[1], -q[2], -q[3]}, v); }
 
-// World angular velocity of a clump: ω = R·I⁻¹·Rᵀ·L.
-Vec3 clump_omega(const Clumps& c, std::size_t k) {
-  const Vec3 lb = rotate_back(c.q[k], c.L[k]);
-  return rotate(c.q[k], {lb.x * c.inv_inertia[k].x, lb.y * c.inv_inertia[k].y, lb.z * c.inv_inertia[k].z});
+// World angular velocity of a body of orientation q: ω = R·I⁻¹·Rᵀ·L.
+Vec3 omega_at(const Quat& q, const Vec3& L, const Vec3& inv_inertia) {
+  const Vec3 lb = rotate_back(q, L);
+  return rotate(q, {lb.x * inv_inertia.x, lb.y * inv_inertia.y, lb.z * inv_inertia.z});
+}
+
+Vec3 clump_omega(const Clumps& c, std::size_t k) { return omega_at(c.q[k], c.L[k], c.inv_inertia[k]); }
+
+// q turned about the world axis of w by |w|·h.
+Quat turned(const Quat& q, const Vec3& w, double h) {
+  const double angle = norm(w) * h;
+  if (!(angle > 0.0)) return q;
+  const Vec3 axis = w * (1.0 / norm(w));
+  const double sh = std::sin(0.5 * angle);
+  return quat_normalized(quat_mul({std::cos(0.5 * angle), axis.x * sh, axis.y * sh, axis.z * sh}, q));
+}
+
+// Bins a mesh's triangles on a grid over its box, cells the mean size of a triangle's box (at
+// most about 8 cells per triangle); a triangle goes into every cell its box overlaps.
+void bin_triangles(WallGeometry& g) {
+  const std::size_t n = g.ta.size();
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  double mean_extent = 0.0;
+  for (std::size_t t = 0; t < n; ++t) {
+    lo = {std::min(lo.x, g.tmin[t].x), std::min(lo.y, g.tmin[t].y), std::min(lo.z, g.tmin[t].z)};
+    hi = {std::max(hi.x, g.tmax[t].x), std::max(hi.y, g.tmax[t].y), std::max(hi.z, g.tmax[t].z)};
+    const Vec3 e = g.tmax[t] - g.tmin[t];
+    mean_extent += std::max({e.x, e.y, e.z}) / static_cast<double>(n);
+  }
+  double size = std::max(mean_extent, 1e-9 * std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}));
+  const auto along = [&](double a, double b) { return std::max(1, static_cast<int>((b - a) / size) + 1); };
+  while (static_cast<double>(along(lo.x, hi.x)) * along(lo.y, hi.y) * along(lo.z, hi.z) > 8.0 * static_cast<double>(n) + 64.0) {
+    size *= 1.5;
+  }
+  g.bin_size = size, g.bin_min = lo;
+  g.bnx = along(lo.x, hi.x), g.bny = along(lo.y, hi.y), g.bnz = along(lo.z, hi.z);
+  const auto bin = [&](double x, double origin, int cells) {
+    return std::clamp(static_cast<int>(std::floor((x - origin) / size)), 0, cells - 1);
+  };
+  const auto for_cells = [&](std::size_t t, auto&& f) {
+    for (int z = bin(g.tmin[t].z, lo.z, g.bnz); z <= bin(g.tmax[t].z, lo.z, g.bnz); ++z) {
+      for (int y = bin(g.tmin[t].y, lo.y, g.bny); y <= bin(g.tmax[t].y, lo.y, g.bny); ++y) {
+        for (int x = bin(g.tmin[t].x, lo.x, g.bnx); x <= bin(g.tmax[t].x, lo.x, g.bnx); ++x) {
+          f((static_cast<std::size_t>(z) * g.bny + y) * g.bnx + x);
+        }
+      }
+    }
+  };
+  g.bin_start.assign(static_cast<std::size_t>(g.bnx) * g.bny * g.bnz + 1, 0);
+  for (std::size_t t = 0; t < n; ++t) for_cells(t, [&](std::size_t c) { ++g.bin_start[c + 1]; });
+  for (std::size_t c = 0; c + 1 < g.bin_start.size(); ++c) g.bin_start[c + 1] += g.bin_start[c];
+  g.bin_triangle.resize(g.bin_start.back());
+  std::vector<std::uint32_t> fill(g.bin_start.begin(), g.bin_start.end() - 1);
+  for (std::size_t t = 0; t < n; ++t) for_cells(t, [&](std::size_t c) { g.bin_triangle[fill[c]++] = static_cast<std::uint32_t>(t); });
 }
 
 WallGeometry make_geometry(const WallSpec& w) {
@@ -92,6 +142,7 @@ WallGeometry make_geometry(const WallSpec& w) {
         g.tmin.push_back({std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})});
         g.tmax.push_back({std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})});
       }
+      if (g.ta.size() > 16) bin_triangles(g);
       if (w.load_cells > 1) {
         g.lv = norm(w.edge_v);
         if (g.lv == 0.0) fail("load cells on a mesh need edge_v, the direction and length they are stacked along");
@@ -140,6 +191,7 @@ void Simulation::State::kick_clumps(double h) {
   auto& c = clumps;
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.alive[k]) continue;
     Vec3 f = g * c.mass[k], t{};
     for (std::uint32_t id = c.member_begin[k]; id < c.member_begin[k + 1]; ++id) {
       const std::size_t i = index_of_id[id];
@@ -153,22 +205,22 @@ void Simulation::State::kick_clumps(double h) {
 }
 
 void Simulation::State::move_clump_members(bool positions) {
-  // With positions: drift the centre and turn the orientation by ω·dt (the rotation about the
-  // current ω, exact for a spherical top, first order in the change of ω otherwise), then place
-  // the members. Always: give the members the rigid-body velocity v + ω × r and spin ω.
+  // With positions: drift the centre, and turn the orientation over the step with the angular
+  // momentum the half kick left (the drift of the splitting, torque-free), by the explicit
+  // midpoint rule on the rotation group: a trial half turn by ω(q)·dt/2, then the whole turn
+  // from q by the ω of that trial orientation (Crouch & Grossman 1993, second order; exact for a
+  // spherical top, whose ω does not depend on q). Then place the members. Always: give the
+  // members the rigid-body velocity v + ω × r and spin ω.
   auto& c = clumps;
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.alive[k]) continue;
     Vec3 w = clump_omega(c, k);
     if (positions) {
       c.x[k] += c.v[k] * dt;
-      const double angle = norm(w) * dt;
-      if (angle > 0.0) {
-        const Vec3 axis = w * (1.0 / norm(w));
-        const double sh = std::sin(0.5 * angle);
-        c.q[k] = quat_normalized(quat_mul({std::cos(0.5 * angle), axis.x * sh, axis.y * sh, axis.z * sh}, c.q[k]));
-        w = clump_omega(c, k);
-      }
+      const Vec3 w_mid = omega_at(turned(c.q[k], w, 0.5 * dt), c.L[k], c.inv_inertia[k]);
+      c.q[k] = turned(c.q[k], w_mid, dt);
+      w = clump_omega(c, k);
     }
     for (std::uint32_t id = c.member_begin[k]; id < c.member_begin[k + 1]; ++id) {
       const std::size_t i = index_of_id[id];
@@ -277,11 +329,14 @@ Simulation Simulation::create(const SimulationSpec& spec, const LawRegistry& reg
     const Quat q = quat_normalized(quat_mul(quat_normalized(place.orientation), principal[place.shape]));
     cl.x.push_back(place.position);
     cl.v.push_back(place.velocity);
-    cl.L.push_back({});
     cl.q.push_back(q);
     cl.mass.push_back(mass);
     cl.inv_inertia.push_back({1.0 / (mat.density_kg_per_m3 * mp.inertia[0][0]), 1.0 / (mat.density_kg_per_m3 * mp.inertia[1][1]),
                               1.0 / (mat.density_kg_per_m3 * mp.inertia[2][2])});
+    // L = R·I·Rᵀ·ω from the initial spin.
+    const Vec3 wb = rotate_back(q, place.angular_velocity);
+    cl.L.push_back(rotate(q, {wb.x / cl.inv_inertia.back().x, wb.y / cl.inv_inertia.back().y, wb.z / cl.inv_inertia.back().z}));
+    cl.alive.push_back(1);
     cl.member_begin.push_back(static_cast<std::uint32_t>(p.size()));
     for (std::size_t k = 0; k < shape.radii.size(); ++k) {
       const std::size_t i = p.size();
@@ -372,6 +427,8 @@ Simulation Simulation::create(const SimulationSpec& spec, const LawRegistry& reg
   s->spec.velocities = {};
   s->spec.radii = {};
   s->spec.rotation_locked = {};
+  s->index_of_id.resize(s->p.size());  // ids are the indices until the first sort
+  for (std::size_t i = 0; i < s->p.size(); ++i) s->index_of_id[i] = static_cast<std::uint32_t>(i);
   s->rebuild_neighbors();
   s->compute_forces();
   if (s->stats.max_overlap_fraction > spec.max_overlap_fraction) {
@@ -414,10 +471,14 @@ void Simulation::step(std::uint64_t n_steps) {
     if (s.clumps.size()) {
       s.kick_clumps(h);
       s.move_clump_members(true);
-      for (std::size_t i = s.clumps.first_member_id; i < n && !moved; ++i) {  // members: positions now exact
-        const std::size_t k = s.index_of_id[i];
-        const double dx = p.x[k] - s.x_ref[k], dy = p.y[k] - s.y_ref[k], dz = p.z[k] - s.z_ref[k];
-        moved |= (dx * dx + dy * dy + dz * dz > limit2) ? 1 : 0;
+      const auto& c = s.clumps;
+      for (std::size_t k = 0; k < c.size() && !moved; ++k) {  // members: positions now exact
+        if (!c.alive[k]) continue;
+        for (std::uint32_t id = c.member_begin[k]; id < c.member_begin[k + 1]; ++id) {
+          const std::size_t i = s.index_of_id[id];
+          const double dx = p.x[i] - s.x_ref[i], dy = p.y[i] - s.y_ref[i], dz = p.z[i] - s.z_ref[i];
+          moved |= (dx * dx + dy * dy + dz * dz > limit2) ? 1 : 0;
+        }
       }
     }
     if (moved) s.rebuild_neighbors();
@@ -450,7 +511,7 @@ void Simulation::step(std::uint64_t n_steps) {
       // spheres share its mass, so clumps count once).
       double scale = 0.0;
       for (std::size_t i = 0; i < m; ++i) scale += p.body[i] < 0 ? p.m[i] : 0.0;
-      for (double mc : s.clumps.mass) scale += mc;
+      for (std::size_t k = 0; k < s.clumps.size(); ++k) scale += s.clumps.alive[k] ? s.clumps.mass[k] : 0.0;
       scale *= norm(s.g) * 1e-6;
       if (ke > 2.0 * supplied + scale) {
         throw PhysicsError(s.instability(fmt::format(
@@ -546,7 +607,7 @@ double Simulation::kinetic_energy_J() const {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.body[i] < 0) e += 0.5 * p.m[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
   }
-  for (std::size_t k = 0; k < c.size(); ++k) e += 0.5 * c.mass[k] * dot(c.v[k], c.v[k]);
+  for (std::size_t k = 0; k < c.size(); ++k) e += c.alive[k] ? 0.5 * c.mass[k] * dot(c.v[k], c.v[k]) : 0.0;
   return e;
 }
 
@@ -558,7 +619,7 @@ double Simulation::rotational_energy_J() const {
     e += 0.5 * 0.4 * p.m[i] * p.r[i] * p.r[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
   }
   const auto& c = s_->clumps;
-  for (std::size_t k = 0; k < c.size(); ++k) e += 0.5 * dot(clump_omega(c, k), c.L[k]);
+  for (std::size_t k = 0; k < c.size(); ++k) e += c.alive[k] ? 0.5 * dot(clump_omega(c, k), c.L[k]) : 0.0;
   return e;
 }
 
@@ -570,7 +631,7 @@ double Simulation::potential_energy_J() const {
     if (p.body[i] < 0) e -= p.m[i] * (g.x * p.x[i] + g.y * p.y[i] + g.z * p.z[i]);
   }
   const auto& c = s_->clumps;
-  for (std::size_t k = 0; k < c.size(); ++k) e -= c.mass[k] * dot(g, c.x[k]);
+  for (std::size_t k = 0; k < c.size(); ++k) e -= c.alive[k] ? c.mass[k] * dot(g, c.x[k]) : 0.0;
   return e;
 }
 

@@ -17,6 +17,12 @@ struct WallGeometry {
   int cells = 1;
   // mesh: per triangle its first vertex, edges ab and ac, and bounding box.
   std::vector<Vec3> ta, tab, tac, tmin, tmax;
+  // A mesh of many triangles is binned on a grid over its box (cells about a triangle's size):
+  // a particle then tests the triangles of the cells its sphere's box overlaps, not all of them.
+  Vec3 bin_min;
+  double bin_size = 0.0;  // 0: no bins, every triangle is tested
+  int bnx = 1, bny = 1, bnz = 1;
+  std::vector<std::uint32_t> bin_start, bin_triangle;  // CSR: the triangles of each cell
   // Bounding box of a finite wall (rectangle, box, mesh), for skipping blocks of particles far
   // from it; a plane is unbounded and tested by its signed distance.
   Vec3 lo, hi;
@@ -49,6 +55,7 @@ struct Clumps {
   std::vector<std::array<double, 4>> q;       // principal frame → world
   std::vector<Vec3> inv_inertia;              // 1/principal moments, 1/(kg·m²)
   std::vector<double> mass;                   // kg
+  std::vector<std::uint8_t> alive;            // 0 once the clump has left the domain (its members are deleted)
   std::vector<std::uint32_t> member_begin;    // members of clump c: ids member_begin[c] .. member_begin[c+1]−1
   std::vector<Vec3> offset;                   // per member (by id − first member id): position in the principal frame, m
   std::uint32_t first_member_id = 0;
@@ -83,11 +90,11 @@ struct Simulation::State {
   std::vector<double> pair_history;                      // pair_model.history_stride() per slot
   // The owner i of a slot gets its force and torque directly in the pair pass; the partner j
   // gets the reaction in its reaction sums, which join its own forces in the wall pass. The pair
-  // blocks are cut into one run per configured thread, each taken whole and in order by one
-  // thread, so a partner whose pairs all lie in one run gets its reactions in slot order; one
-  // whose pairs span two runs (reaction_shared) has them deferred to the runs' lists and summed
-  // afterwards in run order, which is slot order too: the same sums, bit for bit, on any number
-  // of threads.
+  // blocks are cut into one run per configured thread (of about equal cost), each taken whole
+  // and in order by one thread, so a partner whose pairs all lie in one run gets its reactions
+  // in slot order; one whose pairs span two runs (reaction_shared) has them deferred to the
+  // runs' lists and summed afterwards in run order, which is slot order too: the same sums, bit
+  // for bit, on any number of threads.
   std::vector<double> reaction_fx, reaction_fy, reaction_fz;  // per particle, N (zero between steps)
   std::vector<double> reaction_tx, reaction_ty, reaction_tz;  // per particle, N·m
   std::vector<std::uint8_t> reaction_shared;                  // 1: the particle's pairs span two runs

@@ -2,6 +2,7 @@
 // Closest point of a sphere centre on each wall shape, and the contact it makes.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "simulation_state.h"
 
@@ -98,15 +99,37 @@ inline bool wall_contact_as(const WallGeometry& g, double cx, double cy, double 
     case WallShape::mesh: {
       const Vec3 c{cx, cy, cz};
       double best = r * r;
+      std::size_t best_t = SIZE_MAX;
       Vec3 q;
-      for (std::size_t t = 0; t < g.ta.size(); ++t) {
+      // The nearest triangle within r; of equal distances the lowest index, so that the bins
+      // give what testing every triangle in order gives.
+      const auto test = [&](std::size_t t) {
         if (cx + r < g.tmin[t].x || cx - r > g.tmax[t].x || cy + r < g.tmin[t].y || cy - r > g.tmax[t].y ||
             cz + r < g.tmin[t].z || cz - r > g.tmax[t].z) {
-          continue;
+          return;
         }
         const Vec3 candidate = closest_on_triangle(c, g.ta[t], g.tab[t], g.tac[t]);
         const Vec3 d = c - candidate;
-        if (dot(d, d) < best) best = dot(d, d), q = candidate;
+        const double d2 = dot(d, d);
+        if (d2 < best || (d2 == best && t < best_t && d2 < r * r)) best = d2, best_t = t, q = candidate;
+      };
+      if (g.bin_size > 0.0) {
+        const auto bin = [&](double x, double lo, int n) {
+          return std::clamp(static_cast<int>(std::floor((x - lo) / g.bin_size)), 0, n - 1);
+        };
+        const int x0 = bin(cx - r, g.bin_min.x, g.bnx), x1 = bin(cx + r, g.bin_min.x, g.bnx);
+        const int y0 = bin(cy - r, g.bin_min.y, g.bny), y1 = bin(cy + r, g.bin_min.y, g.bny);
+        const int z0 = bin(cz - r, g.bin_min.z, g.bnz), z1 = bin(cz + r, g.bin_min.z, g.bnz);
+        for (int z = z0; z <= z1; ++z) {
+          for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+              const std::size_t cell = (static_cast<std::size_t>(z) * g.bny + y) * g.bnx + x;
+              for (std::uint32_t k = g.bin_start[cell]; k < g.bin_start[cell + 1]; ++k) test(g.bin_triangle[k]);
+            }
+          }
+        }
+      } else {
+        for (std::size_t t = 0; t < g.ta.size(); ++t) test(t);
       }
       if (best >= r * r) return false;
       const double d = std::sqrt(best);

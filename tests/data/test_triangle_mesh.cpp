@@ -67,6 +67,36 @@ TEST_CASE("the LIGGGHTS barrier mesh reads as two triangles and acts as the same
   CHECK(f_rect > 0.0);
 }
 
+TEST_CASE("a barrier of 1280 triangles (binned) acts as the same rectangle") {
+  // 16 x 40 squares of 5 mm, two triangles each: the throw of the test above lands on a vertex
+  // that six triangles share, so the nearest-triangle choice meets ties.
+  WallSpec rect;
+  rect.name = "barrier";
+  rect.shape = WallShape::rectangle;
+  rect.point = {1.30, 0, 0};
+  rect.edge_u = {0, 0.08, 0};
+  rect.edge_v = {0, 0, 0.20};
+  rect.load_cells = 4;
+  rect.laws = laws();
+  WallSpec mesh = rect;
+  mesh.shape = WallShape::mesh;
+  const double h = 0.005;
+  for (int iy = 0; iy < 16; ++iy) {
+    for (int iz = 0; iz < 40; ++iz) {
+      const Vec3 a{1.30, iy * h, iz * h}, b{1.30, (iy + 1) * h, iz * h}, c{1.30, (iy + 1) * h, (iz + 1) * h}, d{1.30, iy * h, (iz + 1) * h};
+      mesh.triangles.push_back({a, b, c});
+      mesh.triangles.push_back({a, c, d});
+    }
+  }
+  const auto [v_rect, f_rect] = throw_at(rect);
+  const auto [v_mesh, f_mesh] = throw_at(mesh);
+  CHECK(v_rect.x < 0.0);
+  CHECK(v_mesh.x == doctest::Approx(v_rect.x).epsilon(1e-9));
+  CHECK(v_mesh.y == doctest::Approx(v_rect.y).epsilon(1e-9));
+  CHECK(v_mesh.z == doctest::Approx(v_rect.z).epsilon(1e-9));
+  CHECK(f_mesh == doctest::Approx(f_rect).epsilon(1e-9));
+}
+
 TEST_CASE("mesh files that cannot be used are refused by name") {
   const auto message = [](const std::filesystem::path& path) -> std::string {
     try {

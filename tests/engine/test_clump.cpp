@@ -81,7 +81,7 @@ TEST_CASE("a clump's weight on the base is that of the union of its spheres") {
   s.particle_laws = hertz_laws(0.5, 0.4);
   s.walls = {plane("base", {0, 0, 0}, {0, 0, 1}, hertz_laws(0.5, 0.4))};
   s.clump_shapes = {flat_clump(R)};
-  s.clumps = {{0, {0, 0, R * 1.01}, {1, 0, 0, 0}, {}}};
+  s.clumps = {{0, {0, 0, R * 1.01}, {1, 0, 0, 0}, {}, {}}};
   s.time_step_s = 1e-5;
   s.wall_sample_interval_s = 0.01;
   s.threads = 1;
@@ -100,7 +100,7 @@ TEST_CASE("a flat-bottomed clump slides down an incline at g(sin - mu cos)") {
   s.particle_laws = hertz_laws(0.5, mu);
   s.walls = {plane("base", {0, 0, 0}, {0, 0, 1}, hertz_laws(0.5, mu))};
   s.clump_shapes = {flat_clump(R)};
-  s.clumps = {{0, {0, 0, R}, {1, 0, 0, 0}, {}}};
+  s.clumps = {{0, {0, 0, R}, {1, 0, 0, 0}, {}, {}}};
   s.time_step_s = 1e-5;
   s.threads = 1;
   auto sim = Simulation::create(s);
@@ -124,7 +124,7 @@ TEST_CASE("an asymmetric clump spinning freely after a bounce keeps its kinetic 
   s.material = {rho, E, nu};
   s.particle_laws = hertz_laws(0.5, 0.4);
   s.clump_shapes = {{"asymmetric", {{-0.6 * R, 0, 0}, {0.6 * R, 0, 0}, {0, 0.5 * R, 0}}, {R, R, 0.7 * R}}};
-  s.clumps = {{0, {0, 0, 0.01}, {0.9, 0.1, 0.3, 0.2}, {0.3, 0.2, -1.0}}};
+  s.clumps = {{0, {0, 0, 0.01}, {0.9, 0.1, 0.3, 0.2}, {0.3, 0.2, -1.0}, {}}};
   s.walls = {plane("base", {0, 0, 0}, {0, 0, 1}, hertz_laws(0.9, 0.5))};
   s.time_step_s = 1e-5;
   s.threads = 1;
@@ -162,4 +162,116 @@ TEST_CASE("clumps inserted at random settle into a deposit whose weight is their
   const double weight = 60 * rho * union_mass_properties(shape).volume_m3 * 9.81;
   CHECK(-sim.wall_samples(sim.wall("base")).back().force.z == doctest::Approx(weight).epsilon(0.02));
   CHECK(sim.kinetic_energy_J() < 1e-6);
+}
+
+namespace {
+// The asymmetric three-sphere clump spinning freely (no gravity, nothing to touch) until t_end
+// with time step dt: returns member 0's offset from member 1 (the orientation, seen in the world).
+Vec3 free_top_after(double dt, double t_end) {
+  SimulationSpec s;
+  s.gravity_mps2 = {0, 0, 0};
+  s.material = {rho, E, nu};
+  s.particle_laws = hertz_laws(0.5, 0.4);
+  s.clump_shapes = {{"asymmetric", {{-0.6 * R, 0, 0}, {0.6 * R, 0, 0}, {0, 0.5 * R, 0}}, {R, R, 0.7 * R}}};
+  ClumpPlacement c{0, {0, 0, 0}, {0.9, 0.1, 0.3, 0.2}, {0, 0, 0}, {20.0, 35.0, -50.0}};
+  s.clumps = {c};
+  s.time_step_s = dt;
+  s.threads = 1;
+  auto sim = Simulation::create(s);
+  sim.step(static_cast<std::uint64_t>(std::llround(t_end / dt)));
+  const auto& p = sim.particles();
+  Vec3 m[2];
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.id[i] < 2) m[p.id[i]] = {p.x[i], p.y[i], p.z[i]};
+  }
+  return m[0] - m[1];
+}
+}  // namespace
+
+TEST_CASE("a free asymmetric top turns with second-order accuracy in the time step") {
+  // Torque-free: L is constant and ω = R·I⁻¹·Rᵀ·L changes with the orientation (the top
+  // nutates). Halving Δt must cut the orientation error about fourfold (second order); a
+  // rotation about the current ω alone is first order (twofold).
+  const double t_end = 0.1;  // about half a turn at |ω| ≈ 64 rad/s
+  const Vec3 ref = free_top_after(2.5e-7, t_end);
+  const double e1 = norm(free_top_after(8e-6, t_end) - ref);
+  const double e2 = norm(free_top_after(4e-6, t_end) - ref);
+  const double e3 = norm(free_top_after(2e-6, t_end) - ref);
+  MESSAGE("orientation error at dt = 8, 4, 2 us: ", e1, ", ", e2, ", ", e3, " m (member offset ", norm(ref), " m)");
+  CHECK(e1 / e2 > 3.5);
+  CHECK(e2 / e3 > 3.5);
+  CHECK(e1 < 1e-4 * norm(ref));
+}
+
+TEST_CASE("a clump whose centre leaves the domain is deleted whole; the one inside stays") {
+  SimulationSpec s;
+  s.gravity_mps2 = {0, 0, 0};
+  s.material = {rho, E, nu};
+  s.particle_laws = hertz_laws(0.5, 0.4);
+  s.clump_shapes = {wu2016_clump(R, 1.0)};
+  s.clumps = {{0, {0.05, 0.05, 0.05}, {1, 0, 0, 0}, {2.0, 0, 0}, {}}, {0, {0.05, 0.05, 0.02}, {1, 0, 0, 0}, {}, {}}};
+  s.radii = {R};
+  s.positions = {{0.05, 0.02, 0.05}};  // a free sphere at rest
+  s.domain_min = {0, 0, 0};
+  s.domain_max = {0.1, 0.1, 0.1};
+  s.time_step_s = 1e-5;
+  s.threads = 1;
+  auto sim = Simulation::create(s);
+  REQUIRE(sim.particles().size() == 9);
+  const double clump_mass = rho * union_mass_properties(wu2016_clump(R, 1.0)).volume_m3;
+  const double e_moving = 0.5 * clump_mass * 4.0;
+  CHECK(sim.kinetic_energy_J() == doctest::Approx(e_moving).epsilon(1e-9));
+  sim.advance_to(0.03);  // the first clump's centre passes x = 0.1 m at t = 0.025 s
+  CHECK(sim.particles().size() == 5);
+  CHECK(sim.deleted_particles() == 4);
+  CHECK(sim.deleted_mass_kg() == doctest::Approx(clump_mass).epsilon(1e-12));
+  CHECK(sim.kinetic_energy_J() == 0.0);  // neither the deleted clump nor its members count
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) CHECK(sim.particles().x[i] < 0.06);
+  sim.advance_to(0.04);  // and the run goes on
+  CHECK(sim.particles().size() == 5);
+}
+
+TEST_CASE("a clump crossing a periodic width is wrapped by its centre and meets a sphere across the boundary") {
+  const double L = 0.032;  // Kontoe et al.'s slice
+  SimulationSpec s;
+  s.gravity_mps2 = {0, 0, 0};
+  s.material = {rho, E, nu};
+  ContactModelSpec elastic;
+  elastic.damping = {"none", {}};
+  elastic.tangential = {"none", {}};
+  s.particle_laws = elastic;
+  s.clump_shapes = {wu2016_clump(R, 1.0)};
+  s.clumps = {{0, {0.02, 0.020, 0.02}, {1, 0, 0, 0}, {0, 1.0, 0}, {}}};
+  s.radii = {R};
+  s.positions = {{0.02, 0.004, 0.02}};  // behind the clump: met only across y = L
+  s.periodic_y = true;
+  s.domain_min = {0, 0, 0};
+  s.domain_max = {0.04, L, 0.04};
+  s.time_step_s = 1e-6;
+  s.threads = 1;
+  auto sim = Simulation::create(s);
+  REQUIRE(sim.last_step().pair_contacts == 0);
+  const auto sphere_vy = [&] {
+    const auto& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.body[i] < 0) return p.vy[i];
+    }
+    return std::nan("");
+  };
+  // The clump's members (1.5 mm from its centre) reach the sphere, seen across y = L, when the
+  // centre is at about y = L + 4 − 6.5 mm, after about 0.0095 s; before that nothing touches.
+  sim.advance_to(0.005);
+  CHECK(sphere_vy() == 0.0);
+  const std::uint64_t rebuilds_before = sim.last_step().rebuilds;
+  sim.advance_to(0.03);
+  CHECK(sphere_vy() > 0.5);  // pushed along +y by the clump that came round the boundary
+  // The members keep the positions their wrapped centre gives them: the list is not rebuilt
+  // every step (one rebuild per half skin travelled: 0.025 s at about 1 m/s and a 0.75 mm
+  // skin make about 70).
+  CHECK(sim.last_step().rebuilds - rebuilds_before < 200);
+  const auto& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    CHECK(p.y[i] > -0.01);
+    CHECK(p.y[i] < L + 0.01);
+  }
 }

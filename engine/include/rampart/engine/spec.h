@@ -68,6 +68,7 @@ struct ClumpPlacement {
   Vec3 position;                                  // centre of mass, m
   std::array<double, 4> orientation{1, 0, 0, 0};  // unit quaternion (w, x, y, z): shape frame → world
   Vec3 velocity;                                  // m/s
+  Vec3 angular_velocity;                          // rad/s, world frame
 };
 
 struct SimulationSpec {
