@@ -324,7 +324,7 @@ void Simulation::State::rebuild_neighbors() {
   // scatter, several times the distance test of one that is not, and the bed at the bottom of
   // the cell order has far more contacts per slot than the flow above it. The contacts carried
   // over from the last list are the estimate. Where the runs are cut changes no result.
-  constexpr double contact_cost = 6.0;  // in slot tests (perf: pair test against fill, laws, scatter)
+  constexpr double contact_cost = 6.0;  // in slot tests: a rough ratio (a contact runs the fill, the laws, the scatter)
   std::vector<double> cost_before(n_blocks + 1, 0.0);
   for (std::size_t blk = 0; blk < n_blocks; ++blk) {
     const std::uint32_t k0 = pair_off[pair_block_start[blk]], k1 = pair_off[pair_block_start[blk + 1]];
