@@ -55,6 +55,7 @@ DesignRun run_design(const DesignCase& c, JobRunner& runner, const DesignRunOpti
   const int n_seeds = c.seeds;
   out.threads_per_run = runner.threads_per_job(static_cast<std::size_t>(n_seeds));
   out.runs.resize(static_cast<std::size_t>(n_seeds));
+  out.threads_by_seed.assign(static_cast<std::size_t>(n_seeds), 0);
 
   // Progress across the seeds: each job reports its own fraction; the line shows the total.
   std::mutex progress_mutex;
@@ -87,6 +88,7 @@ DesignRun run_design(const DesignCase& c, JobRunner& runner, const DesignRunOpti
                         done[static_cast<std::size_t>(k)] = std::min(f, 0.999);
                         report();
                       };
+                      out.threads_by_seed[static_cast<std::size_t>(k)] = threads;
                       out.runs[static_cast<std::size_t>(k)] = run_scenario(sc, seed, threads, control);
                       std::lock_guard lock(progress_mutex);
                       done[static_cast<std::size_t>(k)] = 1.0;

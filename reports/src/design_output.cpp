@@ -90,6 +90,7 @@ ordered_json design_json(const data::DesignRun& r, const Provenance& prov) {
                 {"mass_kg", m.mass_model_kg},
                 {"particles", r.runs.empty() ? m.particles : r.runs.front().n_particles},
                 {"threads_per_seed", r.threads_per_run},
+                {"threads_by_seed", r.threads_by_seed},
                 {"wall_s", r.wall_s},
                 {"scenario_file", "model-scenario.toml"}};
   j["Fr_model"] = json_number(r.Fr_model);

@@ -1,5 +1,6 @@
 #include <rampart/reports/design_report.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -23,6 +24,20 @@ namespace {
 constexpr std::uint32_t blue = 0x1f77b4, orange = 0xff7f0e, green = 0x2ca02c, red = 0xd62728, purple = 0x9467bd,
                         grey = 0x7f7f7f, brown = 0x8c564b, pink = 0xe377c2;
 const std::uint32_t palette[] = {blue, orange, green, red, purple, brown, pink, grey};
+
+// "1 thread each", or each seed's count when a leftover seed ran on more cores ("1, 1, 2 threads").
+std::string threads_text(const json& model) {
+  std::vector<int> by_seed;
+  if (model.contains("threads_by_seed") && model["threads_by_seed"].is_array()) {
+    for (const auto& t : model["threads_by_seed"]) by_seed.push_back(t.is_number() ? t.get<int>() : 0);
+  }
+  const bool same = std::all_of(by_seed.begin(), by_seed.end(), [&](int t) { return t == by_seed.front(); });
+  if (by_seed.empty() || same) {
+    const int t = by_seed.empty() ? model.value("threads_per_seed", 1) : by_seed.front();
+    return fmt::format("{} thread{} each", t, t == 1 ? "" : "s");
+  }
+  return fmt::format("{} threads, seed by seed", fmt::join(by_seed, ", "));
+}
 
 double num_or_nan(const json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
@@ -670,8 +685,7 @@ ReportOutput design_run_report(const json& j, const std::filesystem::path& resul
                                     num(g(md, "d_model_m")), num(g(md, "d_geometric_m")), num(g(md, "coarse_graining_factor")))},
              {"stiffness", fmt::format("rule {}: E* = {} Pa, k_n = {} N/m", in.value("stiffness_rule", std::string()),
                                        num(g(md, "contact_modulus_Pa")), num(g(md, "stiffness_N_per_m")))},
-             {"seeds, wall time", fmt::format("{}, {} s ({} thread(s) each)", in.value("seeds", 0), num(g(md, "wall_s")),
-                                              md.value("threads_per_seed", 1))},
+             {"seeds, wall time", fmt::format("{}, {} s ({})", in.value("seeds", 0), num(g(md, "wall_s")), threads_text(md))},
              {"flow at impact for the analytical models", j["impact"].value("source", std::string())}};
   d.blocks.push_back(table_block(mt));
 
