@@ -174,20 +174,6 @@ TEST_CASE("flow numbers: Froude, Savage, Cauchy and grain Reynolds numbers by th
   CHECK(p.reynolds_regime == "Newton");
 }
 
-TEST_CASE("the local job runner runs every job once, shares the cores and rethrows a job's error") {
-  data::LocalJobRunner runner(2);
-  CHECK(runner.threads_per_job(1) == 2);
-  CHECK(runner.threads_per_job(3) == 1);
-  std::atomic<int> sum{0}, threads_seen{0};
-  std::vector<data::Job> jobs;
-  for (int k = 1; k <= 5; ++k) jobs.push_back({"job", [&, k](int t) { sum += k, threads_seen += t; }});
-  runner.run_all(jobs);
-  CHECK(sum == 15);
-  CHECK(threads_seen == 6);  // four side by side on one core each, the fifth alone on both
-  jobs.push_back({"bad", [](int) { throw PhysicsError("unstable"); }});
-  CHECK_THROWS_WITH_AS(runner.run_all(jobs), "unstable", PhysicsError);
-}
-
 TEST_CASE("band_of: mean, min, max and the sample standard deviation of the seeds") {
   const auto b = data::band_of({1.0, 2.0, 6.0});
   CHECK(b.mean == doctest::Approx(3.0));

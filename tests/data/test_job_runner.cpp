@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <mutex>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 
 #include <doctest/doctest.h>
 #include <rampart/data/job_runner.h>
+#include <rampart/engine/error.h>
 
 using namespace rampart;
 
@@ -60,4 +62,18 @@ TEST_CASE("the local job runner starts the costliest jobs first, shares the core
 
   std::vector<data::Job> failing{{"ok", [](int) {}, 1.0}, {"bad", [](int) { throw std::runtime_error("run failed"); }, 1.0}};
   CHECK_THROWS_WITH(one.run_all(failing), "run failed");
+}
+
+TEST_CASE("the local job runner runs every job once, shares the cores and rethrows a job's error") {
+  data::LocalJobRunner runner(2);
+  CHECK(runner.threads_per_job(1) == 2);
+  CHECK(runner.threads_per_job(3) == 1);
+  std::atomic<int> sum{0}, threads_seen{0};
+  std::vector<data::Job> jobs;
+  for (int k = 1; k <= 5; ++k) jobs.push_back({"job", [&, k](int t) { sum += k, threads_seen += t; }});
+  runner.run_all(jobs);
+  CHECK(sum == 15);
+  CHECK(threads_seen == 6);  // four side by side on one core each, the fifth alone on both
+  jobs.push_back({"bad", [](int) { throw PhysicsError("unstable"); }});
+  CHECK_THROWS_WITH_AS(runner.run_all(jobs), "unstable", PhysicsError);
 }

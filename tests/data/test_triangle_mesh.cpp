@@ -21,6 +21,19 @@ ContactModelSpec laws() {
   return m;
 }
 
+// The flume-A barrier (SCENARIO.md §2, §6) as a rectangle of four load cells.
+WallSpec barrier_rectangle() {
+  WallSpec rect;
+  rect.name = "barrier";
+  rect.shape = WallShape::rectangle;
+  rect.point = {1.30, 0, 0};
+  rect.edge_u = {0, 0.08, 0};
+  rect.edge_v = {0, 0, 0.20};
+  rect.load_cells = 4;
+  rect.laws = laws();
+  return rect;
+}
+
 // A sphere thrown obliquely at the flume-A barrier, modelled as `barrier`.
 std::pair<Vec3, double> throw_at(const WallSpec& barrier) {
   SimulationSpec s;
@@ -46,14 +59,7 @@ std::pair<Vec3, double> throw_at(const WallSpec& barrier) {
 TEST_CASE("the LIGGGHTS barrier mesh reads as two triangles and acts as the same rectangle") {
   const auto triangles = data::read_triangle_mesh(barrier_stl);
   REQUIRE(triangles.size() == 2);
-  WallSpec rect;
-  rect.name = "barrier";
-  rect.shape = WallShape::rectangle;
-  rect.point = {1.30, 0, 0};
-  rect.edge_u = {0, 0.08, 0};
-  rect.edge_v = {0, 0, 0.20};
-  rect.load_cells = 4;
-  rect.laws = laws();
+  const WallSpec rect = barrier_rectangle();
   WallSpec mesh = rect;
   mesh.shape = WallShape::mesh;
   mesh.triangles = triangles;
@@ -70,14 +76,7 @@ TEST_CASE("the LIGGGHTS barrier mesh reads as two triangles and acts as the same
 TEST_CASE("a barrier of 1280 triangles (binned) acts as the same rectangle") {
   // 16 x 40 squares of 5 mm, two triangles each: the throw of the test above lands on a vertex
   // that six triangles share, so the nearest-triangle choice meets ties.
-  WallSpec rect;
-  rect.name = "barrier";
-  rect.shape = WallShape::rectangle;
-  rect.point = {1.30, 0, 0};
-  rect.edge_u = {0, 0.08, 0};
-  rect.edge_v = {0, 0, 0.20};
-  rect.load_cells = 4;
-  rect.laws = laws();
+  const WallSpec rect = barrier_rectangle();
   WallSpec mesh = rect;
   mesh.shape = WallShape::mesh;
   const double h = 0.005;

@@ -18,6 +18,14 @@ inline ContactModelSpec hertz_laws(double e, double mu) {
   return m;
 }
 
+// Hertz without damping or friction: contacts that keep the energy.
+inline ContactModelSpec elastic_laws() {
+  ContactModelSpec m;
+  m.damping = {"none", {}};
+  m.tangential = {"none", {}};
+  return m;
+}
+
 inline ContactModelSpec linear_laws(double k, double e, double mu) {
   ContactModelSpec m;
   m.normal = {"linear", {{"stiffness", k}}};

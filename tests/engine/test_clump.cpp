@@ -12,6 +12,7 @@
 using namespace rampart;
 using namespace rampart::engine;
 using rampart::engine::testing::E;
+using rampart::engine::testing::elastic_laws;
 using rampart::engine::testing::hertz_laws;
 using rampart::engine::testing::nu;
 using rampart::engine::testing::plane;
@@ -236,10 +237,7 @@ TEST_CASE("a clump crossing a periodic width is wrapped by its centre and meets 
   SimulationSpec s;
   s.gravity_mps2 = {0, 0, 0};
   s.material = {rho, E, nu};
-  ContactModelSpec elastic;
-  elastic.damping = {"none", {}};
-  elastic.tangential = {"none", {}};
-  s.particle_laws = elastic;
+  s.particle_laws = elastic_laws();
   s.clump_shapes = {wu2016_clump(R, 1.0)};
   s.clumps = {{0, {0.02, 0.020, 0.02}, {1, 0, 0, 0}, {0, 1.0, 0}, {}}};
   s.radii = {R};

@@ -22,10 +22,7 @@ TEST_CASE("two spheres collide across a periodic boundary and exchange momentum"
   SimulationSpec s;
   s.gravity_mps2 = {0, 0, 0};
   s.material = {rho, E, nu};
-  ContactModelSpec elastic;
-  elastic.damping = {"none", {}};
-  elastic.tangential = {"none", {}};
-  s.particle_laws = elastic;
+  s.particle_laws = elastic_laws();
   s.radii = {R, R};
   s.positions = {{0.01, 0.003, 0.01}, {0.01, L - 0.003, 0.01}};  // 6 mm apart across y = 0
   s.velocities = {{0, -1.0, 0}, {0, 0, 0}};

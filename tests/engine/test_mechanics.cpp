@@ -83,9 +83,7 @@ TEST_CASE("an undamped frictionless gas in a closed box conserves energy over 1e
   SimulationSpec spec;
   spec.gravity_mps2 = {0, 0, 0};
   spec.material = {rho, E, nu};
-  ContactModelSpec elastic;
-  elastic.damping = {"none", {}};
-  elastic.tangential = {"none", {}};
+  const ContactModelSpec elastic = elastic_laws();
   spec.particle_laws = elastic;
   spec.radii.assign(150, R);
   spec.positions = insert_random({0, 0, 0}, {L, L, L}, spec.radii, 7);
