@@ -102,9 +102,9 @@ int run_design(const DesignOptions& o) {
     const double n = static_cast<double>(sim.particles().size());
     const double steps = std::ceil(m.scenario.duration_s / sim.time_step_s()) + std::ceil(m.scenario.settle.max_time_s / sim.time_step_s());
     std::printf("%s at 1:%g: %zu spheres of %.4g m (coarse-graining %.3g), width factor %.4g, time step %.3g s\n"
-                "per seed at most %.3g particle-steps (flow and the settling limit); %d seeds, %d threads each\n",
+                "per seed at most %.3g particle-steps (flow and the settling limit); %d seeds, %s\n",
                 c.name.c_str(), c.lambda, sim.particles().size(), m.d_model_m, m.coarse_graining, m.width_factor, sim.time_step_s(),
-                steps * n, c.seeds, runner.threads_per_job(static_cast<std::size_t>(c.seeds)));
+                steps * n, c.seeds, data::threads_text(runner.threads_by_job(static_cast<std::size_t>(c.seeds))).c_str());
     if (!lambda_note.empty()) std::printf("%s\n", lambda_note.c_str());
     for (const auto& w : m.warnings) std::printf("warning: %s\n", w.c_str());
     return ok;

@@ -47,6 +47,14 @@ Band band_of(std::vector<double> v) {
   return b;
 }
 
+std::string threads_text(const std::vector<int>& by_seed) {
+  if (by_seed.empty()) return "no seeds";
+  if (std::all_of(by_seed.begin(), by_seed.end(), [&](int t) { return t == by_seed.front(); })) {
+    return fmt::format("{} thread{} each", by_seed.front(), by_seed.front() == 1 ? "" : "s");
+  }
+  return fmt::format("{} threads, seed by seed", fmt::join(by_seed, ", "));
+}
+
 DesignRun run_design(const DesignCase& c, JobRunner& runner, const DesignRunOptions& options) {
   DesignRun out;
   out.design_case = c;
@@ -55,7 +63,8 @@ DesignRun run_design(const DesignCase& c, JobRunner& runner, const DesignRunOpti
   const int n_seeds = c.seeds;
   out.threads_per_run = runner.threads_per_job(static_cast<std::size_t>(n_seeds));
   out.runs.resize(static_cast<std::size_t>(n_seeds));
-  out.threads_by_seed.assign(static_cast<std::size_t>(n_seeds), 0);
+  out.threads_by_seed = runner.threads_by_job(static_cast<std::size_t>(n_seeds));
+  const std::string threads_planned = threads_text(out.threads_by_seed);
 
   // Progress across the seeds: each job reports its own fraction; the line shows the total.
   std::mutex progress_mutex;
@@ -70,8 +79,8 @@ DesignRun run_design(const DesignCase& c, JobRunner& runner, const DesignRunOpti
     const double frac = total / n_seeds;
     const double w = wall();
     const std::string eta = frac > 0.02 ? fmt_time(w * (1.0 - frac) / frac) : "--:--";
-    options.progress(fmt::format("design {}: {} seeds, {} done, {:3.0f} % | {} particles | {} threads each | elapsed {}, ETA {}",
-                                 c.name, n_seeds, finished, 100.0 * frac, out.model.particles, out.threads_per_run, fmt_time(w), eta));
+    options.progress(fmt::format("design {}: {} seeds, {} done, {:3.0f} % | {} particles | {} | elapsed {}, ETA {}",
+                                 c.name, n_seeds, finished, 100.0 * frac, out.model.particles, threads_planned, fmt_time(w), eta));
   };
 
   std::vector<Job> jobs;
@@ -88,7 +97,7 @@ DesignRun run_design(const DesignCase& c, JobRunner& runner, const DesignRunOpti
                         done[static_cast<std::size_t>(k)] = std::min(f, 0.999);
                         report();
                       };
-                      out.threads_by_seed[static_cast<std::size_t>(k)] = threads;
+                      out.threads_by_seed[static_cast<std::size_t>(k)] = threads;  // as run, should it differ from the plan
                       out.runs[static_cast<std::size_t>(k)] = run_scenario(sc, seed, threads, control);
                       std::lock_guard lock(progress_mutex);
                       done[static_cast<std::size_t>(k)] = 1.0;

@@ -16,20 +16,32 @@ int LocalJobRunner::threads_per_job(std::size_t jobs) const {
   return std::max(1, cores_ / concurrent);
 }
 
-void LocalJobRunner::run_all(const std::vector<Job>& jobs) {
-  if (jobs.empty()) return;
-  std::vector<std::size_t> order(jobs.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobs[a].cost > jobs[b].cost; });
+std::size_t LocalJobRunner::leftover_jobs(std::size_t jobs, bool equal_costs) const {
   // Jobs of equal cost whose number is not a multiple of the cores: the last ones would run
   // one core each beside idle cores, so they wait for the others and share every core (3 runs
   // on 2 cores: T + T/s₂ instead of 2T, s₂ the engine's speed-up on two threads). The engine
   // gives the same result on any thread count, so this changes no result. With unequal costs
   // the others do not end together and the wait could idle a core for longer.
   const std::size_t cores = static_cast<std::size_t>(cores_);
+  const std::size_t tail = jobs > cores && equal_costs ? jobs % cores : 0;
+  return tail > 0 && threads_per_job(tail) >= 2 ? tail : 0;  // else they would gain no thread by waiting
+}
+
+std::vector<int> LocalJobRunner::threads_by_job(std::size_t jobs) const {
+  const std::size_t tail = leftover_jobs(jobs, true);
+  std::vector<int> threads(jobs - tail, threads_per_job(jobs - tail));
+  threads.resize(jobs, threads_per_job(tail));
+  return threads;
+}
+
+void LocalJobRunner::run_all(const std::vector<Job>& jobs) {
+  if (jobs.empty()) return;
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobs[a].cost > jobs[b].cost; });
+  const std::size_t cores = static_cast<std::size_t>(cores_);
   const bool equal_costs = std::all_of(jobs.begin(), jobs.end(), [&](const Job& j) { return j.cost == jobs.front().cost; });
-  std::size_t tail = jobs.size() > cores && equal_costs ? jobs.size() % cores : 0;
-  if (tail > 0 && threads_per_job(tail) < 2) tail = 0;  // they would gain no thread by waiting
+  const std::size_t tail = leftover_jobs(jobs.size(), equal_costs);
   std::atomic<bool> failed{false};
   std::exception_ptr first_error;
   std::mutex error_mutex;

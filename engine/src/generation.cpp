@@ -52,6 +52,15 @@ double mass_median_diameter_m(const SizeDistribution& d) {
   return 0.0;
 }
 
+const char* kind_name(SizeDistribution::Kind kind) {
+  switch (kind) {
+    case SizeDistribution::Kind::monodisperse: return "monodisperse";
+    case SizeDistribution::Kind::uniform: return "uniform";
+    case SizeDistribution::Kind::grading: return "grading";
+  }
+  return "";
+}
+
 std::string describe(const SizeDistribution& d) {
   switch (d.kind) {
     case SizeDistribution::Kind::monodisperse: return fmt::format("{:.4g} m", d.d_min_m);

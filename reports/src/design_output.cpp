@@ -62,6 +62,7 @@ ordered_json design_json(const data::DesignRun& r, const Provenance& prov) {
                  {"bulk_density_kg_per_m3", c.bulk_density_kg_per_m3},
                  {"grain_diameter_m", c.grain_diameter_m},
                  {"grain_sizes", engine::describe(c.size)},
+                 {"grain_size_distribution", engine::kind_name(c.size.kind)},
                  {"friction", c.friction},
                  {"friction_angle_deg", c.friction_angle_deg},
                  {"restitution", c.restitution},

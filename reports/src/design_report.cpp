@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <rampart/data/atomic_file.h>
 #include <rampart/data/csv_table.h>
+#include <rampart/data/design_run.h>
 #include <rampart/design/alpha_laws.h>
 #include <rampart/design/similitude.h>
 #include <rampart/engine/error.h>
@@ -25,18 +26,14 @@ constexpr std::uint32_t blue = 0x1f77b4, orange = 0xff7f0e, green = 0x2ca02c, re
                         grey = 0x7f7f7f, brown = 0x8c564b, pink = 0xe377c2;
 const std::uint32_t palette[] = {blue, orange, green, red, purple, brown, pink, grey};
 
-// "1 thread each", or each seed's count when a leftover seed ran on more cores ("1, 1, 2 threads").
+// The threads the seeds ran on, as data::threads_text says them.
 std::string threads_text(const json& model) {
   std::vector<int> by_seed;
   if (model.contains("threads_by_seed") && model["threads_by_seed"].is_array()) {
     for (const auto& t : model["threads_by_seed"]) by_seed.push_back(t.is_number() ? t.get<int>() : 0);
   }
-  const bool same = std::all_of(by_seed.begin(), by_seed.end(), [&](int t) { return t == by_seed.front(); });
-  if (by_seed.empty() || same) {
-    const int t = by_seed.empty() ? model.value("threads_per_seed", 1) : by_seed.front();
-    return fmt::format("{} thread{} each", t, t == 1 ? "" : "s");
-  }
-  return fmt::format("{} threads, seed by seed", fmt::join(by_seed, ", "));
+  if (by_seed.empty()) by_seed.push_back(model.value("threads_per_seed", 1));  // a design.json from before threads_by_seed
+  return data::threads_text(by_seed);
 }
 
 double num_or_nan(const json& j, const char* key) {
@@ -659,12 +656,15 @@ ReportOutput design_run_report(const json& j, const std::filesystem::path& resul
   add("release mass", "release_mass_kg", "kg");
   add("particle density", "particle_density_kg_per_m3", "kg/m³");
   add("bulk density", "bulk_density_kg_per_m3", "kg/m³");
-  // Sizes other than one diameter ("grading: …", "uniform …"): d50 by mass stands for them.
-  const bool graded = in.contains("grain_sizes") && in["grain_sizes"].is_string() &&
-                      (in["grain_sizes"].get<std::string>().rfind("grading", 0) == 0 ||
-                       in["grain_sizes"].get<std::string>().rfind("uniform", 0) == 0);
+  // Sizes other than one diameter: d50 by mass stands for them. A design.json from before
+  // grain_size_distribution is told by its description's first word ("grading: …", "uniform …").
+  const std::string sizes = in.contains("grain_sizes") && in["grain_sizes"].is_string() ? in["grain_sizes"].get<std::string>() : "";
+  const std::string distribution = in.contains("grain_size_distribution") && in["grain_size_distribution"].is_string()
+                                       ? in["grain_size_distribution"].get<std::string>()
+                                       : sizes.substr(0, sizes.find_first_of(" :"));
+  const bool graded = distribution == "grading" || distribution == "uniform";
   add(graded ? "grain diameter (d50 by mass)" : "grain diameter", "grain_diameter_m", "m");
-  if (graded) it.rows.push_back({"grain sizes", in["grain_sizes"].get<std::string>(), ""});
+  if (graded) it.rows.push_back({"grain sizes", sizes, ""});
   add("Coulomb friction (particles, walls)", "friction", "-");
   add("friction angle", "friction_angle_deg", "°");
   add("restitution", "restitution", "-");

@@ -125,7 +125,8 @@ rampart_cli_test(simulate-dry-run 0 "flume-a: 8000 spheres, time step 4e-05 s.*f
 # upscaled, analytical models beside the DEM, design.json, the report.
 set(tiny_design ${PROJECT_SOURCE_DIR}/tests/data/design/tiny-design.toml)
 rampart_cli_test(design-example 0 "name = \"innsbruck-proto-40\".*\\[site\\].*\\[model\\].*lambda = 40" ARGS design --example)
-rampart_cli_test(design-default-dry-run 0 "innsbruck-proto-40 at 1:40: 2600 spheres of 0.007957 m.*3 seeds" ARGS design --dry-run --threads 2)
+rampart_cli_test(design-default-dry-run 0 "innsbruck-proto-40 at 1:40: 2600 spheres of 0.007957 m.*3 seeds, 1, 1, 2 threads, seed by seed"
+  ARGS design --dry-run --threads 2)
 rampart_cli_test(design-lambda-auto 0 "at 1:25: .*λ = 25: the largest usual scale.*Newton" ARGS design --dry-run --lambda auto)
 rampart_cli_test(design-tiny 0 "tiny-design: 1:10 model, 500 particles, 2 seeds.*froude.*onr.*design load .* N \\(.*\\), design base moment.*rule mean_k_sigma, partial factor 1.2.*wrote design-tiny/design.json.*report written: design-tiny.pdf \\([0-9]+ pages\\).*design-tiny-force.csv"
   PRESENT design-tiny.pdf ARGS design ${tiny_design} --out design-tiny --report design-tiny.pdf --threads 2 --quiet)
@@ -134,6 +135,12 @@ add_test(NAME cli:design-json-keys
           "-DREGEX=\"kind\": \"design\".*\"lambda\": 10.0.*\"Fr_model\": [0-9.]+.*\"Fr_prototype\": [0-9.]+.*\"F_peak_prototype_N\": \\{ *\"mean\": [0-9.e+]+, *\"min\": [0-9.e+]+, *\"max\": .*\"F_stat_prototype_N\": \\{.*\"M_base_prototype_Nm\": \\{.*\"alpha_dem\": \\{.*\"K_dem\": \\{.*\"analytical\": \\{ *\"froude\": \\{.*\"F_peak_N\": [0-9.e+]+.*\"ratio_to_dem\": [0-9.e+-]+.*\"onr\": .*\"design_load_N\": [0-9.e+]+.*\"design_moment_Nm\": [0-9.e+]+.*\"similitude\".*\"warnings\": \\["
           "-DWORK=${work}" -P ${run})
 set_tests_properties(cli:design-json-keys PROPERTIES DEPENDS cli:design-tiny)
+# The report tells one diameter from a grading by this key, not by the description's words.
+add_test(NAME cli:design-json-size-distribution
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;design-tiny/design.json" -DRC=0
+          "-DREGEX=\"grain_sizes\": \"[0-9.e-]+ m\",[ \n]*\"grain_size_distribution\": \"monodisperse\""
+          "-DWORK=${work}" -P ${run})
+set_tests_properties(cli:design-json-size-distribution PROPERTIES DEPENDS cli:design-tiny)
 rampart_cli_test(report-design 0 "report written: design-again.pdf \\([0-9]+ pages\\)" PRESENT design-again.pdf
   ARGS report design-tiny/design.json --out design-again.pdf)
 set_tests_properties(cli:report-design PROPERTIES DEPENDS cli:design-tiny)

@@ -200,6 +200,8 @@ TEST_CASE("two routes, one answer: the model at 1:10 upscaled and the prototype 
   // The design run's own numbers are there and consistent.
   CHECK(r.runs.size() == 2);
   CHECK(r.threads_by_seed == std::vector<int>{1, 1});  // two seeds on two cores, side by side
+  CHECK(data::threads_text(r.threads_by_seed) == "1 thread each");
+  CHECK(data::threads_text({1, 1, 2}) == "1, 1, 2 threads, seed by seed");
   CHECK(r.F_peak_N.mean > 0.0);
   CHECK(r.F_peak_N.min <= r.F_peak_N.mean);
   CHECK(r.F_peak_N.mean <= r.F_peak_N.max);

@@ -56,6 +56,11 @@ TEST_CASE("the local job runner starts the costliest jobs first, shares the core
   CHECK(log.back() == std::pair<std::string, int>{"s3 end", 2});
   CHECK(log[4] == std::pair<std::string, int>{"s3", 2});  // started after both others ended
   for (int k = 0; k < 4; ++k) CHECK(log[static_cast<std::size_t>(k)].second == 1);
+  CHECK(two.threads_by_job(3) == std::vector<int>{1, 1, 2});  // the plan says what the run gave
+  CHECK(two.threads_by_job(4) == std::vector<int>{1, 1, 1, 1});
+  CHECK(two.threads_by_job(1) == std::vector<int>{2});
+  CHECK(data::LocalJobRunner(3).threads_by_job(4) == std::vector<int>{1, 1, 1, 3});
+  CHECK(data::LocalJobRunner(3).threads_by_job(5) == std::vector<int>{1, 1, 1, 1, 1});  // two left: 1 thread each, no gain
   log.clear();
   two.run_all({{"long", logged("long"), 2.0}, {"a", logged("a"), 1.0}, {"b", logged("b"), 1.0}});
   for (const auto& e : log) CHECK(e.second == 1);

@@ -103,4 +103,8 @@ struct DesignRun {
 
 DesignRun run_design(const DesignCase& c, JobRunner& runner, const DesignRunOptions& options = {});
 
+// "1 thread each", or each seed's count when a leftover seed runs on more cores ("1, 1, 2 threads,
+// seed by seed"): the progress line, the dry run and the report say it the same way.
+std::string threads_text(const std::vector<int>& threads_by_seed);
+
 }  // namespace rampart::data

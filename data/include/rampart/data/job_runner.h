@@ -28,6 +28,8 @@ class JobRunner {
   // The thread count each of `jobs` jobs of equal cost gets when they start (the leftover
   // jobs of run_all may get more).
   virtual int threads_per_job(std::size_t jobs) const = 0;
+  // The thread count each of `jobs` jobs of equal cost runs on, in job order, leftovers included.
+  virtual std::vector<int> threads_by_job(std::size_t jobs) const = 0;
 };
 
 class LocalJobRunner final : public JobRunner {
@@ -35,9 +37,12 @@ class LocalJobRunner final : public JobRunner {
   explicit LocalJobRunner(int cores);
   void run_all(const std::vector<Job>& jobs) override;
   int threads_per_job(std::size_t jobs) const override;
+  std::vector<int> threads_by_job(std::size_t jobs) const override;
   int cores() const { return cores_; }
 
  private:
+  // How many of `jobs` jobs wait for the others and then share every core.
+  std::size_t leftover_jobs(std::size_t jobs, bool equal_costs) const;
   int cores_;
 };
 

@@ -32,6 +32,8 @@ double mean_particle_volume_m3(const SizeDistribution& d);
 double mass_median_diameter_m(const SizeDistribution& d);
 // One line for reports: "0.08 m", "uniform 0.02–0.04 m", "grading: 0.04–0.08 m 50 %, …".
 std::string describe(const SizeDistribution& d);
+// The kind's name as scenarios spell it: "monodisperse", "uniform", "grading".
+const char* kind_name(SizeDistribution::Kind kind);
 // Every diameter × factor (a grading's shape kept: coarse-graining and geometric scaling).
 SizeDistribution scaled(SizeDistribution d, double factor);
 
