@@ -437,11 +437,21 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   };
   if (significant.empty()) {
     out.verdict = "no-significant-mismatch";
+    // Said with the threshold the comparison used: a scatter from k seeds is itself uncertain,
+    // so a feature counts only beyond Student's t of the same tail probability (compare_features).
+    const design::FeatureDeviation* largest = nullptr;
+    for (const auto& d : out.before) {
+      if (std::isfinite(d.z) && (!largest || std::abs(d.z) > std::abs(largest->z))) largest = &d;
+    }
+    const std::string largest_text =
+        largest ? fmt::format("; the largest deviation is {} at {:+.2f}σ", largest->name, largest->z) : std::string();
     out.summary = fmt::format(
-        "No significant mismatch: every feature of the recording lies within {:g}σ of the {}-seed ensemble (σ combines the seeds' "
-        "scatter and the recording's sensor noise of {:.3g} N). The force history's RMSE against the ensemble mean is {:.3g} N against "
-        "a floor of {:.3g} N (one seed against the others, with the sensor noise). Nothing was fitted.",
-        o.z_threshold, o.ensemble_seeds, out.noise_sd_N, out.rmse_before_N, out.rmse_floor_N);
+        "No significant mismatch: no feature of the recording leaves the {}-seed ensemble's band by the {:g}σ tail probability "
+        "(|z| ≥ {:.3g} under Student's t with {} degrees of freedom, as the seeds' scatter is estimated from {} runs; σ combines "
+        "that scatter and the recording's sensor noise of {:.3g} N){}. The force history's RMSE against the ensemble mean is {:.3g} N "
+        "against a floor of {:.3g} N (one seed against the others, with the sensor noise). Nothing was fitted.",
+        o.ensemble_seeds, o.z_threshold, design::student_t_threshold(o.z_threshold, o.ensemble_seeds - 1.0), o.ensemble_seeds - 1,
+        o.ensemble_seeds, out.noise_sd_N, largest_text, out.rmse_before_N, out.rmse_floor_N);
     return finish();
   }
 
