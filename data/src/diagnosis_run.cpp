@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <rampart/data/design_run.h>
 #include <rampart/data/run_cache.h>
 #include <rampart/data/scenario_run.h>
 #include <rampart/engine/clump.h>
@@ -487,21 +488,24 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // `means` the features' means over k seeds, `series` the mean force history; `left_out` a
   // feature's index, or means.size() for the force history, that does not count (the jackknife
   // of the fit), or none.
-  const auto chi2_without = [&](const std::vector<double>& means, const std::vector<double>& series, double k, std::size_t left_out) {
+  // `target_features` and `target_N` are what is fitted: the recording, or (the interval's
+  // recording-draw term) a run taken as the recording.
+  const auto chi2_against = [&](const std::vector<double>& target_features, const std::vector<double>& target_N,
+                                const std::vector<double>& means, const std::vector<double>& series, double k, std::size_t left_out) {
     double s = 0.0;
     for (std::size_t i = 0; i < means.size(); ++i) {
-      if (i == left_out || !std::isfinite(out.before[i].z) || !std::isfinite(means[i])) continue;
+      if (i == left_out || !std::isfinite(out.before[i].z) || !std::isfinite(means[i]) || !std::isfinite(target_features[i])) continue;
       const double sd = sd_f[i];
       const double floor = design::resolution_floor(means[i]);
       const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
-      s += (rec_features[i].value - means[i]) * (rec_features[i].value - means[i]) / v;
+      s += (target_features[i] - means[i]) * (target_features[i] - means[i]) / v;
     }
     if (left_out != means.size()) {
       std::vector<double> r2(windows, 0.0), b2(windows, 0.0);
-      for (std::size_t t = 0; t < std::min(n, series.size()); ++t) {
+      for (std::size_t t = 0; t < std::min({n, series.size(), target_N.size()}); ++t) {
         if (window_of[t] < 0) continue;
         const auto w = static_cast<std::size_t>(window_of[t]);
-        r2[w] += (out.recording_N[t] - series[t]) * (out.recording_N[t] - series[t]);
+        r2[w] += (target_N[t] - series[t]) * (target_N[t] - series[t]);
         b2[w] += var_t[t] * (1.0 + 1.0 / k) + out.noise_sd_N * out.noise_sd_N;
       }
       for (std::size_t w = 0; w < windows; ++w) {
@@ -509,6 +513,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       }
     }
     return s;
+  };
+  std::vector<double> rec_values;
+  for (const auto& f : rec_features) rec_values.push_back(f.value);
+  const auto chi2_without = [&](const std::vector<double>& means, const std::vector<double>& series, double k, std::size_t left_out) {
+    return chi2_against(rec_values, out.recording_N, means, series, k, left_out);
   };
   const auto chi2_of_means = [&](const std::vector<double>& means, const std::vector<double>& series, double k) {
     return chi2_without(means, series, k, none_left_out);
@@ -786,6 +795,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // to each side. Features that disagree — a model that differs from the recording's in form,
   // not only by its parameter — widen the interval.
   // Each side of the interval, unless it is open to the bound, widened by sd in quadrature.
+  // A spread of rounding size (1e-16 where every refit lands on one value run) is no spread.
+  const double negligible_sd = 1e-9 * (best.hi - best.lo);
   const auto widen = [&](double sd) {
     if (sel.lo > best.lo) sel.lo = std::max(best.lo, sel.value - std::hypot(sel.value - sel.lo, sd));
     if (sel.hi < best.hi) sel.hi = std::min(best.hi, sel.value + std::hypot(sel.hi - sel.value, sd));
@@ -801,7 +812,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     double ss = 0.0;
     for (double t : theta) ss += (t - mean) * (t - mean);
     const double se = m > 1.0 ? std::sqrt((m - 1.0) / m * ss) : 0.0;
-    if (se > 0.0) {
+    if (se > negligible_sd) {
       widen(se);
       out.notes.push_back(fmt::format("jackknife over {} features and the force history: leaving one out moves the fitted value by a "
                                       "standard error of {:.3g} {}, added in quadrature to the Δχ² interval",
@@ -836,11 +847,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       }
       theta.push_back(design::misfit_minimum(design::interpolated_misfit(std::move(ev), chi2_of_means), nu, best.lo, best.hi).value);
     }
-    const double mean = std::accumulate(theta.begin(), theta.end(), 0.0) / draws;
-    double ss = 0.0;
-    for (double t : theta) ss += (t - mean) * (t - mean);
-    const double sd = std::sqrt(ss / (draws - 1));
-    if (sd > 0.0) {
+    const double sd = band_of(theta).sd;
+    if (sd > negligible_sd) {
       widen(sd);
       out.notes.push_back(fmt::format("bootstrap over the runs' seeds ({} redraws of every value run): the fitted value scatters by "
                                       "{:.3g} {} (s.d.), added in quadrature to the interval",
@@ -876,6 +884,42 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   std::vector<std::vector<double>> after_totals;
   for (const auto& p : pts) {
     if (same_value(p.p, sel.value)) after_features = p.features, after_totals = p.totals;
+  }
+  // The recording is one draw of the chaos as well: another seed of the same truth would be fitted
+  // elsewhere (the tiny test flume's concealed rolling resistance of 0.3, six recordings: fitted
+  // 0.15–0.33, with intervals that held 0.3 in three). Each verification run in turn is taken
+  // as the recording, the fitted value's mean without it, and fitted by the same surrogate and
+  // χ²; the standard deviation of those values is added in quadrature, like the terms above.
+  // (The runs carry no sensor noise; the recording's is in every σ already.)
+  if (!best.discrete && after_features.size() >= 3 && pts.size() >= 2) {
+    std::vector<double> theta;
+    for (std::size_t s = 0; s < after_features.size(); ++s) {
+      std::vector<design::Evaluation> ev;
+      for (const auto& p : pts) {
+        if (p.features.empty()) continue;
+        if (!same_value(p.p, sel.value)) {
+          ev.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size())});
+          continue;
+        }
+        auto others = p.features;
+        others.erase(others.begin() + static_cast<std::ptrdiff_t>(s));
+        ev.push_back({p.p, column_means(others), design::mean_series(p.totals, s), static_cast<double>(others.size())});
+      }
+      std::vector<double> target;
+      for (const auto& f : after_features[s]) target.push_back(f.value);
+      const auto& target_N = after_totals[s];
+      const auto g = design::interpolated_misfit(std::move(ev), [&](const std::vector<double>& m, const std::vector<double>& ser, double k) {
+        return chi2_against(target, target_N, m, ser, k, none_left_out);
+      });
+      theta.push_back(design::misfit_minimum(g, nu, best.lo, best.hi).value);
+    }
+    const Band spread = band_of(theta);
+    if (spread.sd > negligible_sd) {
+      widen(spread.sd);
+      out.notes.push_back(fmt::format("the recording's own draw: each of the {} verification runs fitted as if it were the recording "
+                                      "gives values from {:.4g} to {:.4g} (s.d. {:.3g} {}), added in quadrature to the interval",
+                                      theta.size(), spread.min, spread.max, spread.sd, best.unit));
+    }
   }
   out.selected = sel;
   if (after_features.size() >= 2) {

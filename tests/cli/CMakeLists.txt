@@ -189,6 +189,12 @@ rampart_cli_test(diagnose-cell-count 2 "recording-3-cells.csv: 3 load-cell colum
 rampart_cli_test(report-diagnosis 0 "report written: diag-report.pdf \\([0-9]+ pages\\).*diag-report-force.csv" PRESENT diag-report.pdf
   ARGS report diag-rolling/diagnosis.json --out diag-report.pdf)
 set_tests_properties(cli:report-diagnosis PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+# The fitted value's interval counts the recording's own draw: the verification runs, each fitted as the recording.
+add_test(NAME cli:diagnose-interval-recording-draw
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
+          "-DREGEX=the recording's own draw: each of the 5 verification runs fitted as if it were the recording gives values from [0-9.]+ to [0-9.]+ \\(s.d. [0-9.e-]+ -\\)"
+          "-DWORK=${work}" -P ${run})
+set_tests_properties(cli:diagnose-interval-recording-draw PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
 # The quick diagnosis of the same recording finds the ensemble and signature runs of the full
 # one in the shared run cache: it makes no run of its own.
 rampart_cli_test(diagnose-quick 0 "0 runs \\([0-9]+ reused\\).*1 +rolling_resistance .*verdict: explained" PRESENT diag-quick/diagnosis.json
