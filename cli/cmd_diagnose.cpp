@@ -90,7 +90,7 @@ int run_diagnose(const DiagnoseOptions& o) {
 
   reports::TextTable t({"feature", "recording", "simulated", "z"});
   for (const auto& d : r.before) {
-    t.row({d.name + (d.significant ? " *" : ""), reports::num(d.observed), reports::num(d.predicted),
+    t.row({d.name + (d.significant ? " *" : d.gates ? "" : " (no gate)"), reports::num(d.observed), reports::num(d.predicted),
            std::isfinite(d.z) ? fmt::format("{:+.1f}", d.z) : "-"});
   }
   std::printf("%s vs %s: %d runs (%d reused), %.0f s; sensor noise %.3g N, time shift %+.3f s\n%s", sc.name.c_str(), o.recording.c_str(), r.runs, r.runs_reused,

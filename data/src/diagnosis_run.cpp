@@ -441,17 +441,27 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     // Said with the threshold the comparison used: a scatter from k seeds is itself uncertain,
     // so a feature counts only beyond Student's t of the same tail probability (compare_features).
     const design::FeatureDeviation* largest = nullptr;
+    std::vector<std::string> beyond_no_gate;
+    const double t_gate = design::student_t_threshold(o.z_threshold, o.ensemble_seeds - 1.0);
     for (const auto& d : out.before) {
-      if (std::isfinite(d.z) && (!largest || std::abs(d.z) > std::abs(largest->z))) largest = &d;
+      if (!std::isfinite(d.z)) continue;
+      if (!d.gates) {
+        if (std::abs(d.z) >= t_gate) beyond_no_gate.push_back(fmt::format("{} at {:+.2f}σ", d.name, d.z));
+        continue;
+      }
+      if (!largest || std::abs(d.z) > std::abs(largest->z)) largest = &d;
     }
-    const std::string largest_text =
-        largest ? fmt::format("; the largest deviation is {} at {:+.2f}σ", largest->name, largest->z) : std::string();
+    std::string largest_text = largest ? fmt::format("; the largest deviation is {} at {:+.2f}σ", largest->name, largest->z) : std::string();
+    if (!beyond_no_gate.empty()) {
+      largest_text += fmt::format(" (beyond the threshold but not gating, as extreme values whose scatter the seeds cannot measure: {})",
+                                  fmt::join(beyond_no_gate, ", "));
+    }
     out.summary = fmt::format(
         "No significant mismatch: no feature of the recording leaves the {}-seed ensemble's band by the {:g}σ tail probability "
         "(|z| ≥ {:.3g} under Student's t with {} degrees of freedom, as the seeds' scatter is estimated from {} runs; σ combines "
         "that scatter and the recording's sensor noise of {:.3g} N){}. The force history's RMSE against the ensemble mean is {:.3g} N "
         "against a floor of {:.3g} N (one seed against the others, with the sensor noise). Nothing was fitted.",
-        o.ensemble_seeds, o.z_threshold, design::student_t_threshold(o.z_threshold, o.ensemble_seeds - 1.0), o.ensemble_seeds - 1,
+        o.ensemble_seeds, o.z_threshold, t_gate, o.ensemble_seeds - 1,
         o.ensemble_seeds, out.noise_sd_N, largest_text, out.rmse_before_N, out.rmse_floor_N);
     return finish();
   }

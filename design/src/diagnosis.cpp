@@ -55,7 +55,11 @@ std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& 
   const double ta = opt(s.t_arrival_s);
   out.push_back({"t_arrival_s", "s", ta});
   out.push_back({"t_rise_s", "s", std::isnan(ta) ? nan : tp - ta});
-  out.push_back({"F_peak_N", "N", s.F_peak_N});
+  // The one-sample peak is the largest of many 1 ms means, an extreme value: its seed scatter is
+  // heavy-tailed and five seeds cannot measure it (Rampart's five gave 0.2 N on flume-A where
+  // LIGGGHTS's seven give 0.87 N, and LIGGGHTS's no-effect recording peer-nominal lay +8.8σ
+  // outside Rampart's band). It is compared and fitted; the 20 ms peak stands for the peak in the verdict.
+  out.push_back({"F_peak_N", "N", s.F_peak_N, false});
   out.push_back({"F_peak_20ms_N", "N", s.F_peak_smoothed_N});
   out.push_back({"t_peak_s", "s", tp});
   const double decay = mean_or_nan(f.t_s, smooth, tp + o.decay_delay_s, tp + o.decay_delay_s + o.decay_window_s);
@@ -243,7 +247,8 @@ std::vector<FeatureDeviation> compare_features(const std::vector<Feature>& obs, 
     const double s2 = sd * sd * (1.0 + 1.0 / n) + (i < sensor.size() ? sensor[i] * sensor[i] : 0.0);
     d.sigma = std::max(std::sqrt(s2), resolution_floor(d.predicted));
     d.z = (d.observed - d.predicted) / d.sigma;
-    d.significant = std::abs(d.z) >= student_t_threshold(threshold, n - 1.0);
+    d.gates = obs[i].gates;
+    d.significant = d.gates && std::abs(d.z) >= student_t_threshold(threshold, n - 1.0);
     out.push_back(d);
   }
   return out;

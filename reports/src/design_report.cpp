@@ -885,7 +885,7 @@ ReportOutput diagnosis_report(const json& j, const std::filesystem::path& result
   for (std::size_t i = 0; i < feats.size(); ++i) {
     const auto& f = feats[i];
     const bool a = i < after.size();
-    ft.rows.push_back({f.value("feature", std::string()) + (f.value("significant", false) ? " *" : ""), f.value("unit", std::string()),
+    ft.rows.push_back({f.value("feature", std::string()) + (f.value("significant", false) ? " *" : f.value("gates", true) ? "" : " (no gate)"), f.value("unit", std::string()),
                        num(g(f, "observed")), num(g(f, "simulated")), num(g(f, "sigma")), num(g(f, "z")), a ? num(g(after[i], "simulated")) : "",
                        a ? num(g(after[i], "z")) : ""});
     out.csv_rows.push_back({"features", f.value("feature", std::string()), f.value("unit", std::string()), g(f, "observed"), g(f, "simulated")});

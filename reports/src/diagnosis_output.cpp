@@ -20,6 +20,7 @@ ordered_json deviations_json(const std::vector<design::FeatureDeviation>& ds) {
                  {"sigma", json_number(d.sigma)},
                  {"z", json_number(d.z)},
                  {"direction", !std::isfinite(d.z) ? "n/a" : d.z > 0 ? "recording higher" : "recording lower"},
+                 {"gates", d.gates},
                  {"significant", d.significant}});
   }
   return a;

@@ -107,6 +107,22 @@ TEST_CASE("comparing a recording with an ensemble: z in units of the combined sc
   CHECK_FALSE(d[0].significant);
   CHECK(d[1].z == doctest::Approx(-0.06 / (0.002 * std::sqrt(1.0 + 1.0 / 101.0))));
   CHECK(d[1].significant);
+  // A feature that does not gate keeps its z but is never significant.
+  const std::vector<design::Feature> extreme{{"F_late_N", "N", 9.0, false}, {"h_deposit_m", "m", 0.11}};
+  const auto e = design::compare_features(extreme, st, {0.01, 0.0});
+  CHECK(e[0].z > 7.0);
+  CHECK_FALSE(e[0].gates);
+  CHECK_FALSE(e[0].significant);
+  CHECK(e[1].significant);
+}
+
+TEST_CASE("the one-sample peak is compared but does not gate; the 20 ms peak does") {
+  const auto rec = synthetic();
+  const auto f = design::extract_features(rec, {});
+  for (const auto& x : f) {
+    if (x.name == "F_peak_N") CHECK_FALSE(x.gates);
+    if (x.name == "F_peak_20ms_N") CHECK(x.gates);
+  }
 }
 
 TEST_CASE("RMSE floor, time shift, residual windows and the signature fit") {

@@ -17,6 +17,7 @@ namespace rampart::design {
 struct Feature {
   std::string name, unit;
   double value = 0.0;  // NaN when the record cannot give it (no probe, no deposit, no arrival)
+  bool gates = true;   // false: compared, fitted and reported, but no verdict rests on it alone
 };
 
 struct FeatureOptions {
@@ -52,7 +53,8 @@ struct FeatureDeviation {
   double observed = 0.0, predicted = 0.0;
   double sigma = 0.0;       // √(s²·(1 + 1/n) + sensor²): scatter of one record about an n-seed mean
   double z = 0.0;           // (observed − predicted)/σ
-  bool significant = false; // |z| ≥ threshold
+  bool gates = true;        // the feature's Feature::gates
+  bool significant = false; // gates and |z| ≥ threshold
 };
 // The sensor part of each feature's σ from the recording's noise σ_s: σ_s for the one-sample
 // peak, σ_s/√w for 20 ms means (w samples), σ_s/√(samples in the window) for window means,
