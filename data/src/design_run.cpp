@@ -61,7 +61,6 @@ DesignRun run_design(const DesignCase& c, JobRunner& runner, const DesignRunOpti
   out.model = model_scenario(c);
   const Scenario& sc = out.model.scenario;
   const int n_seeds = c.seeds;
-  out.threads_per_run = runner.threads_per_job(static_cast<std::size_t>(n_seeds));
   out.runs.resize(static_cast<std::size_t>(n_seeds));
   out.threads_by_seed = runner.threads_by_job(static_cast<std::size_t>(n_seeds));
   const std::string threads_planned = threads_text(out.threads_by_seed);

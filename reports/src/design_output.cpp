@@ -90,7 +90,7 @@ ordered_json design_json(const data::DesignRun& r, const Provenance& prov) {
                 {"stiffness_N_per_m", m.stiffness_model_N_per_m},
                 {"mass_kg", m.mass_model_kg},
                 {"particles", r.runs.empty() ? m.particles : r.runs.front().n_particles},
-                {"threads_per_seed", r.threads_per_run},
+                {"threads_per_seed", r.threads_by_seed.empty() ? 1 : r.threads_by_seed.front()},  // of the seeds that start first
                 {"threads_by_seed", r.threads_by_seed},
                 {"wall_s", r.wall_s},
                 {"scenario_file", "model-scenario.toml"}};

@@ -58,7 +58,6 @@ struct DesignRun {
   ModelScale model;
   std::vector<RunResult> runs;                    // model scale, one per seed
   std::vector<design::RunSummary> summaries;      // model scale
-  int threads_per_run = 1;                        // of the seeds that start first
   std::vector<int> threads_by_seed;               // each seed's threads (a leftover seed may have more)
   double wall_s = 0.0;
   bool partial = false;
