@@ -902,18 +902,15 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // χ²; the standard deviation of those values is added in quadrature, like the terms above.
   // (The runs carry no sensor noise; the recording's is in every σ already.)
   if (!best.discrete && after_features.size() >= 3 && pts.size() >= 2) {
+    const auto base = evaluations();
     std::vector<double> theta;
     for (std::size_t s = 0; s < after_features.size(); ++s) {
-      std::vector<design::Evaluation> ev;
-      for (const auto& p : pts) {
-        if (p.features.empty()) continue;
-        if (!same_value(p.p, sel.value)) {
-          ev.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size())});
-          continue;
-        }
-        auto others = p.features;
+      auto ev = base;
+      for (auto& e : ev) {
+        if (!same_value(e.value, sel.value)) continue;
+        auto others = after_features;
         others.erase(others.begin() + static_cast<std::ptrdiff_t>(s));
-        ev.push_back({p.p, column_means(others), design::mean_series(p.totals, s), static_cast<double>(others.size())});
+        e = {e.value, column_means(others), design::mean_series(after_totals, s), static_cast<double>(others.size())};
       }
       std::vector<double> target;
       for (const auto& f : after_features[s]) target.push_back(f.value);
