@@ -9,6 +9,9 @@ function(rampart_cli_test name rc regex)
   add_test(NAME cli:${name}
     COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:rampart>" "-DARGS=${T_ARGS}" "-DRC=${rc}" "-DREGEX=${regex}"
             "-DABSENT=${T_ABSENT}" "-DPRESENT=${T_PRESENT}" "-DWORK=${work}" -P ${run})
+  # ctest runs two tests on two cores and the diagnoses use two threads: OpenMP workers that
+  # spin while they wait would take the core of the test beside them.
+  set_tests_properties(cli:${name} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()
 
 set(innsbruck --rho 4850 --v 4.5 --h-flow 0.0097 --h-deposit 0.146 --width 0.325)
@@ -161,9 +164,11 @@ rampart_cli_test(diagnose-make-control 0 "tiny: done \\(seed 78" ARGS simulate $
 set_tests_properties(cli:diagnose-make-recording cli:diagnose-make-control PROPERTIES FIXTURES_SETUP diag_recordings)
 rampart_cli_test(diagnose-concealed-rolling 0 "rank +mechanism.*1 +rolling_resistance +rolling_friction = .*verdict: explained.*wrote diag-rolling/diagnosis.json"
   PRESENT diag-rolling/diagnosis.json ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-rolling --threads 2 --quiet --run-cache diag-cache)
+# The control shares the run cache: its ensemble is the concealed case's (same scenario, seeds 1–5).
 rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
-  ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet)
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-concealed-rolling cli:diagnose-control PROPERTIES FIXTURES_REQUIRED diag_recordings)
+set_tests_properties(cli:diagnose-control PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
 # A pair: rolling resistance and a basal friction of 1.2 (for 0.4) concealed together. Rolling
 # resistance alone leaves features outside the band, so a second mechanism is tried with it and
 # kept. (With 0.8, the rolling fit alone brought every feature into the band once the fit used
