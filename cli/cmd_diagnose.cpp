@@ -33,6 +33,8 @@ std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
   add_optional(*sub, "--out", o->out, "Output folder (default ./<recording stem>-diagnosis)");
   add_optional(*sub, "--budget-runs", o->budget_runs, "Most scenario runs to spend (default: as planned, about 25 for 9 candidates)");
   add_optional(*sub, "--seeds", o->seeds, "Seeds of the noise-band ensemble and of the verification (default 5)");
+  add_optional(*sub, "--max-seeds", o->max_seeds, "Most ensemble seeds when a feature lies beyond 3σ but inside the gate of the seeds "
+                                                  "run: the band is extended by --seeds at a time (default 15; = --seeds: never)");
   add_optional(*sub, "--mechanisms", o->mechanisms, "Comma-separated candidates (default all): rolling_resistance, sidewall_friction, …");
   add_optional(*sub, "--run-cache", o->run_cache, "Folder of finished runs shared between diagnoses of one scenario (reused only by the "
                                                   "same build)");
@@ -58,6 +60,10 @@ int run_diagnose(const DiagnoseOptions& o) {
   if (o.seeds) {
     opts.ensemble_seeds = opts.verify_seeds =
         static_cast<int>(data::check_whole(*o.seeds, 2, 50, "--seeds", " (5 or more for a band worth the name)"));
+  }
+  if (o.max_seeds) {
+    opts.ensemble_max_seeds = static_cast<int>(data::check_whole(*o.max_seeds, opts.ensemble_seeds, 100, "--max-seeds",
+                                                                 " (at least --seeds)"));
   }
   if (o.budget_runs) {
     opts.budget_runs = static_cast<int>(data::check_whole(*o.budget_runs, 1, std::nullopt, "--budget-runs"));

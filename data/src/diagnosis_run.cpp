@@ -357,30 +357,75 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
   }
 
+  // The extension of an undecided band spends only what the budget leaves.
+  if (o.budget_runs > 0) o.ensemble_max_seeds = std::min(o.ensemble_max_seeds, o.ensemble_seeds + std::max(0, o.budget_runs - planned()));
+  o.ensemble_max_seeds = std::max(o.ensemble_max_seeds, o.ensemble_seeds);
+
   design::FeatureOptions fo;
   fo.summary = summary_options(sc);
   Runner run{runner, o, out.interval_s, fo, out.runs, out.runs_reused, fnv1a64_hex(sc.text), std::nullopt, "ensemble"};
   if (o.run_cache) run.cache.emplace(*o.run_cache);
 
   // 1. The noise band: the scenario as it is, several seeds.
-  std::vector<RunJob> jobs;
-  for (int k = 0; k < o.ensemble_seeds; ++k) jobs.push_back({sc, o.first_seed + static_cast<std::uint64_t>(k), "as given"});
-  const RunSet ens = run.run(jobs);
-  // The recording's cells are the scenario's: their heights come from the runs.
-  if (rec_in.has_cells && !ens.records.empty()) rec.force.cell_height_m = ens.records.front().force.cell_height_m;
-  const auto stats = design::feature_stats(ens.features);
+  RunSet ens;
+  design::FeatureStats stats;
+  std::vector<design::Feature> rec_features;
+  std::vector<double> sens;
+  const auto extend_ensemble = [&](int seeds) {
+    std::vector<RunJob> jobs;
+    for (auto k = static_cast<int>(ens.records.size()); k < seeds; ++k) {
+      jobs.push_back({sc, o.first_seed + static_cast<std::uint64_t>(k), "as given"});
+    }
+    RunSet more = run.run(jobs);
+    for (auto& r : more.records) ens.records.push_back(std::move(r));
+    for (auto& f : more.features) ens.features.push_back(std::move(f));
+    for (auto& t : more.totals) ens.totals.push_back(std::move(t));
+    for (auto& c : more.cells) ens.cells.push_back(std::move(c));
+    // The recording's cells are the scenario's: their heights come from the runs.
+    if (rec_in.has_cells && !ens.records.empty()) rec.force.cell_height_m = ens.records.front().force.cell_height_m;
+    stats = design::feature_stats(ens.features);
+    rec_features = design::extract_features(rec, fo);
+    double t_quiet = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < stats.names.size(); ++i) {
+      if (stats.names[i] == "t_arrival_s" && std::isfinite(stats.mean[i])) t_quiet = std::min(t_quiet, stats.mean[i] - 0.05);
+    }
+    if (std::isfinite(rec_features[0].value)) t_quiet = std::min(t_quiet, rec_features[0].value - 0.05);
+    out.noise_sd_N = design::sensor_noise_sd(rec.force, std::isfinite(t_quiet) ? t_quiet : 0.0);
+    sens = design::sensor_sigma(rec_features, rec.force, out.noise_sd_N, fo);
+    out.before = design::compare_features(rec_features, stats, sens, o.z_threshold);
+  };
+  extend_ensemble(o.ensemble_seeds);
+  // Sequential band: a gating feature beyond the normal 3σ but short of the Student-t gate is
+  // undecided — the band from five seeds is too uncertain to call it either way (the tiny flume's
+  // side-wall friction of 1.0 left 3.5–5.8σ on a feature in each of six recordings, under the
+  // 6.6σ gate). More seeds narrow the gate (10: 4.1σ, 15: 3.6σ) until the feature passes it,
+  // falls back under 3σ, or the most seeds are run. A clear case costs nothing more.
+  const auto undecided = [&] {
+    bool beyond_normal = false;
+    for (const auto& d : out.before) {
+      if (d.significant) return false;
+      if (d.gates && std::isfinite(d.z) && std::abs(d.z) >= o.z_threshold) beyond_normal = true;
+    }
+    return beyond_normal;
+  };
+  while (static_cast<int>(ens.records.size()) < o.ensemble_max_seeds && undecided()) {
+    const int had = static_cast<int>(ens.records.size());
+    const int to = std::min(o.ensemble_max_seeds, had + o.ensemble_seeds);
+    const design::FeatureDeviation* largest = nullptr;
+    for (const auto& d : out.before) {
+      if (d.gates && std::isfinite(d.z) && (!largest || std::abs(d.z) > std::abs(largest->z))) largest = &d;
+    }
+    out.notes.push_back(fmt::format("undecided with {} seeds: {} at {:+.2f}σ lies beyond {:g}σ but inside the Student-t gate of {:.3g}σ; "
+                                    "the ensemble is extended to {} seeds (--max-seeds {})",
+                                    had, largest->name, largest->z, o.z_threshold,
+                                    design::student_t_threshold(o.z_threshold, had - 1.0), to, o.ensemble_max_seeds));
+    run.phase = "ensemble";
+    extend_ensemble(to);
+  }
+  out.ensemble_seeds = static_cast<int>(ens.records.size());
   out.feature_names = stats.names;
   out.feature_units = stats.units;
-  const auto rec_features = design::extract_features(rec, fo);
-  double t_quiet = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < stats.names.size(); ++i) {
-    if (stats.names[i] == "t_arrival_s" && std::isfinite(stats.mean[i])) t_quiet = std::min(t_quiet, stats.mean[i] - 0.05);
-  }
-  if (std::isfinite(rec_features[0].value)) t_quiet = std::min(t_quiet, rec_features[0].value - 0.05);
-  out.noise_sd_N = design::sensor_noise_sd(rec.force, std::isfinite(t_quiet) ? t_quiet : 0.0);
   if (out.noise_sd_N == 0.0) out.notes.push_back("sensor noise: fewer than 8 samples before the flow arrives; taken as 0");
-  const auto sens = design::sensor_sigma(rec_features, rec.force, out.noise_sd_N, fo);
-  out.before = design::compare_features(rec_features, stats, sens, o.z_threshold);
 
   const auto mean_before = design::mean_series(ens.totals);
   const std::size_t n = std::min(rec.force.total_N.size(), mean_before.size());
@@ -442,7 +487,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     // so a feature counts only beyond Student's t of the same tail probability (compare_features).
     const design::FeatureDeviation* largest = nullptr;
     std::vector<std::string> beyond_no_gate;
-    const double t_gate = design::student_t_threshold(o.z_threshold, o.ensemble_seeds - 1.0);
+    const double t_gate = design::student_t_threshold(o.z_threshold, out.ensemble_seeds - 1.0);
     for (const auto& d : out.before) {
       if (!std::isfinite(d.z)) continue;
       if (!d.gates) {
@@ -461,8 +506,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         "(|z| ≥ {:.3g} under Student's t with {} degrees of freedom, as the seeds' scatter is estimated from {} runs; σ combines "
         "that scatter and the recording's sensor noise of {:.3g} N){}. The force history's RMSE against the ensemble mean is {:.3g} N "
         "against a floor of {:.3g} N (one seed against the others, with the sensor noise). Nothing was fitted.",
-        o.ensemble_seeds, o.z_threshold, t_gate, o.ensemble_seeds - 1,
-        o.ensemble_seeds, out.noise_sd_N, largest_text, out.rmse_before_N, out.rmse_floor_N);
+        out.ensemble_seeds, o.z_threshold, t_gate, out.ensemble_seeds - 1,
+        out.ensemble_seeds, out.noise_sd_N, largest_text, out.rmse_before_N, out.rmse_floor_N);
     return finish();
   }
 
@@ -937,8 +982,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                          sel.value, best.unit, sel.lo, sel.hi, best.nominal);
   const std::string what = fmt::format("What was left out: {} ({}), ranked first of {} candidates (Δχ² = {:.3g} against doing nothing)",
                                        best.name, best.what, out.candidates.size(), cand.delta_chi2);
-  if (after_totals.empty()) {
-    // Quick: the ranking and the estimate come from the signatures alone.
+  if (o.quick || after_totals.empty()) {
+    // Quick: the ranking and the estimate come from the signatures alone — a probe run that
+    // happens to sit at the estimate is one seed, not a verification.
     out.verdict = "explained";
     out.warnings.push_back("quick: the fitted model was not re-run, so the improvement is not shown; run without --quick to verify");
     out.summary = fmt::format("Where: {}. {}. {}, from the signatures and probe runs only (quick).", where_text(), what, fitted);

@@ -121,6 +121,7 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
   j["after"] = deviations_json(r.after);
   j["unexplained_features"] = r.unexplained_features;
   j["chi2_nominal"] = json_number(r.chi2_nominal);
+  j["ensemble_seeds"] = r.ensemble_seeds;
   j["runs"] = r.runs;
   j["runs_reused"] = r.runs_reused;
   j["wall_s"] = r.wall_s;

@@ -169,6 +169,24 @@ rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT d
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-concealed-rolling cli:diagnose-control PROPERTIES FIXTURES_REQUIRED diag_recordings)
 set_tests_properties(cli:diagnose-control PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+# The sequential band: a side-wall friction of 1.0 (tiny.toml's side walls are frictionless)
+# leaves t_peak_s at +4.5σ with five seeds, inside their 6.6σ gate; the ensemble grows to 10
+# seeds (gate 4.1σ) and the deviation is called. Without the extension (--max-seeds 5) the same
+# recording is passed as no mismatch. Quick, one candidate: the ensemble's first five seeds and
+# the signature come from the cache.
+set(tiny_sidewall ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-sidewall.toml)
+rampart_cli_test(diagnose-make-sidewall-recording 0 "tiny-sidewall: done \\(seed 53" ARGS simulate ${tiny_sidewall} --seed 53 --out diag-rec-sidewall --threads 1 --quiet)
+rampart_cli_test(diagnose-sequential-band 0 "1 +sidewall_friction .*verdict: explained" PRESENT diag-sidewall/diagnosis.json
+  ARGS diagnose ${tiny} diag-rec-sidewall/force.csv --out diag-sidewall --quick --mechanisms sidewall_friction --threads 2 --quiet --run-cache diag-cache)
+add_test(NAME cli:diagnose-sequential-band-note
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-sidewall/diagnosis.json" -DRC=0
+          "-DREGEX=\"ensemble_seeds\": 10.*undecided with 5 seeds: t_peak_s at \\+4.50σ lies beyond 3σ but inside the Student-t gate of 6.62σ; the ensemble is extended to 10 seeds"
+          "-DWORK=${work}" -P ${run})
+rampart_cli_test(diagnose-sequential-band-off 0 "verdict: no-significant-mismatch" PRESENT diag-sidewall-5/diagnosis.json
+  ARGS diagnose ${tiny} diag-rec-sidewall/force.csv --out diag-sidewall-5 --quick --mechanisms sidewall_friction --max-seeds 5 --threads 2 --quiet --run-cache diag-cache)
+set_tests_properties(cli:diagnose-sequential-band cli:diagnose-sequential-band-off PROPERTIES
+  DEPENDS "cli:diagnose-make-sidewall-recording;cli:diagnose-concealed-rolling")
+set_tests_properties(cli:diagnose-sequential-band-note PROPERTIES DEPENDS cli:diagnose-sequential-band)
 # A pair: rolling resistance and a basal friction of 1.2 (for 0.4) concealed together. Rolling
 # resistance alone leaves features outside the band, so a second mechanism is tried with it and
 # kept. (With 0.8, the rolling fit alone brought every feature into the band once the fit used

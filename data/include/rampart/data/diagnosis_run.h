@@ -40,6 +40,7 @@ std::vector<Mechanism> mechanism_library(const Scenario& scenario, std::vector<s
 
 struct DiagnosisOptions {
   int ensemble_seeds = 5;     // the noise band (issue: at least 5)
+  int ensemble_max_seeds = 15; // extended by ensemble_seeds at a time while a feature is undecided (beyond 3σ, inside the t gate)
   int signature_seeds = 1;    // per candidate, paired with the first ensemble seeds
   int confirm_candidates = 3; // the best of the screening, each re-run at its estimate to rank them by real runs
   int fit_evaluations = 2;    // surrogate steps of the fit, each with signature_seeds + 1 seeds
@@ -113,6 +114,7 @@ struct DiagnosisResult {
   std::string summary;               // one plain-language paragraph
   // Series on the common grid for the CSVs and the report.
   std::vector<double> t_s, recording_N, before_mean_N, after_mean_N;
+  int ensemble_seeds = 0;            // the noise band's seeds, after any extension
   int runs = 0;                      // scenario runs made (cost-weighted)
   int runs_reused = 0;               // runs found in the run cache instead (not in `runs`)
   double chi2_nominal = 0.0;         // the fit's χ² of the scenario as it is
