@@ -858,6 +858,7 @@ ReportOutput diagnosis_report(const json& j, const std::filesystem::path& result
   row("share of the misfit above the floor removed", g(j, "improvement"), "");
   row("recording's sensor noise σ", g(j, "noise_sd_N"), "N");
   row("time shift (recording later when positive)", g(j, "time_shift_s"), "s");
+  row("seeds of the noise band (extended while a feature was undecided)", g(j, "ensemble_seeds"), "");
   row("scenario runs", g(j, "runs"), "");
   d.blocks.push_back(table_block(rt));
 
