@@ -10,12 +10,13 @@
 # e.g. (the CI's tiny flume, a few minutes on two cores):
 #   bash bench/diagnose-sweep.sh tests/data/scenarios/tiny.toml tests/data/scenarios/tiny-rolling.toml \
 #     rolling_resistance 0.3 71 72 73 74 75 76
-# Control recordings use the seeds plus 10. BENCH_OUT sets the work folder (default bench-sweep).
+# Control recordings use the seeds plus 10 (CONTROLS=0 skips them). BENCH_OUT sets the work folder
+# (default bench-sweep).
 set -euo pipefail
 export OMP_WAIT_POLICY=passive
 exe=${RAMPART:-build/cli/rampart}
 if [ $# -lt 4 ]; then
-  sed -n '2,13p' "$0" >&2
+  sed -n '2,14p' "$0" >&2
   exit 2
 fi
 scenario=$1 concealed=$2 mechanism=$3 truth=$4
@@ -54,6 +55,7 @@ for seed in "${seeds[@]}"; do
   [ "$inside" = holds ] && covered=$((covered + 1))
 done
 for seed in "${seeds[@]}"; do
+  [ "${CONTROLS:-1}" = 0 ] && break
   c=$((seed + 10))
   rec="$out/control-$c"
   [ -f "$rec/force.csv" ] || "$exe" simulate "$scenario" --seed "$c" --out "$rec" --threads "$threads" --quiet > /dev/null
@@ -63,4 +65,6 @@ for seed in "${seeds[@]}"; do
   [ "$verdict" = no-significant-mismatch ] && quiet=$((quiet + 1))
 done
 n=${#seeds[@]}
-echo "concealed $mechanism = $truth: ranked first $ranked/$n, explained $explained/$n, interval holds the value $covered/$n; control: no-significant-mismatch $quiet/$n"
+controls="; control: no-significant-mismatch $quiet/$n"
+[ "${CONTROLS:-1}" = 0 ] && controls=""
+echo "concealed $mechanism = $truth: ranked first $ranked/$n, explained $explained/$n, interval holds the value $covered/$n$controls"
