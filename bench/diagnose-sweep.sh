@@ -10,13 +10,15 @@
 # e.g. (the CI's tiny flume, a few minutes on two cores):
 #   bash bench/diagnose-sweep.sh tests/data/scenarios/tiny.toml tests/data/scenarios/tiny-rolling.toml \
 #     rolling_resistance 0.3 71 72 73 74 75 76
-# Control recordings use the seeds plus 10 (CONTROLS=0 skips them). BENCH_OUT sets the work folder
-# (default bench-sweep).
+# Control recordings use the seeds plus 10 (CONTROLS=0 skips them). Each recording is what a lab
+# gives: the force, the first probe's record and the observed deposit (from its summary).
+# BENCH_OUT sets the work folder (default bench-sweep), RUN_CACHE the run cache (default
+# BENCH_OUT/cache: sweeps of one scenario can share it).
 set -euo pipefail
 export OMP_WAIT_POLICY=passive
 exe=${RAMPART:-build/cli/rampart}
 if [ $# -lt 4 ]; then
-  sed -n '2,14p' "$0" >&2
+  sed -n '2,16p' "$0" >&2
   exit 2
 fi
 scenario=$1 concealed=$2 mechanism=$3 truth=$4
@@ -26,6 +28,16 @@ seeds=("$@")
 out=${BENCH_OUT:-bench-sweep}
 mkdir -p "$out"
 threads=${THREADS:-$(nproc)}
+cache=${RUN_CACHE:-$out/cache}
+
+diagnose() {  # RECORDING_DIR: the diagnosis of a recording with its probe and observed deposit
+  python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); json.dump({"deposit_height_m": s["h_deposit_m"], "retained_mass_kg": s["m_retained_kg"]}, open(sys.argv[2], "w"))' \
+    "$1/summary.json" "$1/observed.json"
+  local probe=()
+  for f in "$1"/probe-*.csv; do [ -f "$f" ] && probe=(--probe "$f") && break; done
+  "$exe" diagnose "$scenario" "$1/force.csv" "${probe[@]}" --observed "$1/observed.json" --out "$1-diagnosis" \
+    --threads "$threads" --quiet --run-cache "$cache" > /dev/null
+}
 
 summary() {  # diagnosis.json -> "first verdict value lo hi"
   python3 - "$1" "$mechanism" <<'EOF'
@@ -46,7 +58,7 @@ printf '%-9s %-6s %-22s %-24s %-10s %s\n' recording seed first verdict fitted in
 for seed in "${seeds[@]}"; do
   rec="$out/concealed-$seed"
   [ -f "$rec/force.csv" ] || "$exe" simulate "$concealed" --seed "$seed" --out "$rec" --threads "$threads" --quiet > /dev/null
-  "$exe" diagnose "$scenario" "$rec/force.csv" --out "$rec-diagnosis" --threads "$threads" --quiet --run-cache "$out/cache" > /dev/null
+  diagnose "$rec"
   read -r first verdict value lo hi < <(summary "$rec-diagnosis/diagnosis.json")
   inside=$(python3 -c "import math;lo,hi,t=$lo,$hi,$truth;print('holds' if lo<=t<=hi else ('-' if math.isnan(lo) else 'misses'))" 2>/dev/null || echo -)
   printf '%-9s %-6s %-22s %-24s %-10.4g %.4g-%.4g %s\n' concealed "$seed" "$first" "$verdict" "$value" "$lo" "$hi" "$inside"
@@ -59,7 +71,7 @@ for seed in "${seeds[@]}"; do
   c=$((seed + 10))
   rec="$out/control-$c"
   [ -f "$rec/force.csv" ] || "$exe" simulate "$scenario" --seed "$c" --out "$rec" --threads "$threads" --quiet > /dev/null
-  "$exe" diagnose "$scenario" "$rec/force.csv" --out "$rec-diagnosis" --threads "$threads" --quiet --run-cache "$out/cache" > /dev/null
+  diagnose "$rec"
   read -r first verdict value lo hi < <(summary "$rec-diagnosis/diagnosis.json")
   printf '%-9s %-6s %-22s %-24s\n' control "$c" "$first" "$verdict"
   [ "$verdict" = no-significant-mismatch ] && quiet=$((quiet + 1))

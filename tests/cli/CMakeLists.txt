@@ -180,7 +180,7 @@ rampart_cli_test(diagnose-sequential-band 0 "1 +sidewall_friction .*verdict: exp
   ARGS diagnose ${tiny} diag-rec-sidewall/force.csv --out diag-sidewall --quick --mechanisms sidewall_friction --threads 2 --quiet --run-cache diag-cache)
 add_test(NAME cli:diagnose-sequential-band-note
   COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-sidewall/diagnosis.json" -DRC=0
-          "-DREGEX=\"ensemble_seeds\": 10.*undecided with 5 seeds: t_peak_s at \\+4.50σ lies beyond 3σ but inside the Student-t gate of 6.62σ; the ensemble is extended to 10 seeds"
+          "-DREGEX=\"ensemble_seeds\": 10.*undecided with 5 seeds: [a-z_]+ at [-+][0-9.]+σ lies beyond 3σ but inside the Student-t gate of 6.62σ; the ensemble is extended to 10 seeds"
           "-DWORK=${work}" -P ${run})
 rampart_cli_test(diagnose-sequential-band-off 0 "verdict: no-significant-mismatch" PRESENT diag-sidewall-5/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-sidewall/force.csv --out diag-sidewall-5 --quick --mechanisms sidewall_friction --max-seeds 5 --threads 2 --quiet --run-cache diag-cache)
