@@ -1085,6 +1085,29 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       out.improvement ? fmt::format("{:.0f} %", 100.0 * *out.improvement) : std::string("none"),
       out.improvement_significant ? " (significant)" : " (not significant)", o.z_threshold,
       out.unexplained_features.empty() ? std::string("none") : fmt::format("{}", fmt::join(out.unexplained_features, ", ")));
+  // A mismatch in the features alone (a probe's velocity, the deposit) leaves the force history
+  // at its floor: the fit may bring every feature back without a misfit to remove there, and with
+  // so few features several mechanisms fit about alike (the tiny flume's concealed basal friction
+  // of 0.8 and restitution of 0.8 both showed only the probe velocity). Said, with the rivals.
+  if (!out.improvement_significant && sig_after == 0 && !significant.empty() && (excess_before <= 0.0 || !out.improvement || *out.improvement < 0.5)) {
+    std::vector<std::string> rivals;
+    double best_confirmed = std::numeric_limits<double>::infinity();
+    for (const auto& c : out.candidates) {
+      if (c.confirmed_chi2) best_confirmed = std::min(best_confirmed, *c.confirmed_chi2);
+    }
+    for (const auto& c : out.candidates) {
+      if (c.confirmed_chi2 && c.mechanism != best.name && *c.confirmed_chi2 < best_confirmed + 9.0) {
+        rivals.push_back(fmt::format("{} (confirmed χ² {:.3g})", c.mechanism, *c.confirmed_chi2));
+      }
+    }
+    out.summary += fmt::format(
+        " Every feature is back in the band after the fit, but the force history had {} misfit above its floor to remove, so the "
+        "improvement cannot be shown on it and the verdict stays unexplained{}.",
+        excess_before <= 0.0 ? "no" : "little",
+        rivals.empty() ? std::string()
+                       : fmt::format("; within Δχ² 9 of the best confirmed run the features are explained about as well by {}",
+                                     fmt::join(rivals, ", ")));
+  }
   return finish();
 }
 
