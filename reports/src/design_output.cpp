@@ -76,6 +76,7 @@ ordered_json design_json(const data::DesignRun& r, const Provenance& prov) {
                  {"slice_width_m", c.slice_width_m ? json_number(*c.slice_width_m) : ordered_json()},
                  {"stiffness_rule", std::string(data::to_string(c.stiffness_rule))},
                  {"seeds", c.seeds},
+                 {"first_seed", c.first_seed},  // seeds first_seed … first_seed + seeds − 1: a run is repeatable from its record
                  {"duration_s", c.duration_s},
                  {"design_rule", std::string(data::to_string(c.rule))},
                  {"partial_factor", c.partial_factor},
