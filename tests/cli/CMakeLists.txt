@@ -144,6 +144,12 @@ add_test(NAME cli:design-json-size-distribution
           "-DREGEX=\"grain_sizes\": \"[0-9.e-]+ m\",[ \n]*\"grain_size_distribution\": \"monodisperse\""
           "-DWORK=${work}" -P ${run})
 set_tests_properties(cli:design-json-size-distribution PROPERTIES DEPENDS cli:design-tiny)
+# The seeds a design ran are in its record: seeds and the first of them.
+add_test(NAME cli:design-json-first-seed
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;design-tiny/design.json" -DRC=0
+          "-DREGEX=\"seeds\": [0-9]+,[ \n]*\"first_seed\": 1,"
+          "-DWORK=${work}" -P ${run})
+set_tests_properties(cli:design-json-first-seed PROPERTIES DEPENDS cli:design-tiny)
 rampart_cli_test(report-design 0 "report written: design-again.pdf \\([0-9]+ pages\\)" PRESENT design-again.pdf
   ARGS report design-tiny/design.json --out design-again.pdf)
 set_tests_properties(cli:report-design PROPERTIES DEPENDS cli:design-tiny)
