@@ -419,7 +419,6 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                     "the ensemble is extended to {} seeds (--max-seeds {})",
                                     had, largest->name, largest->z, o.z_threshold,
                                     design::student_t_threshold(o.z_threshold, had - 1.0), to, o.ensemble_max_seeds));
-    run.phase = "ensemble";
     extend_ensemble(to);
   }
   out.ensemble_seeds = static_cast<int>(ens.records.size());
@@ -1089,7 +1088,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // at its floor: the fit may bring every feature back without a misfit to remove there, and with
   // so few features several mechanisms fit about alike (the tiny flume's concealed basal friction
   // of 0.8 and restitution of 0.8 both showed only the probe velocity). Said, with the rivals.
-  if (!out.improvement_significant && sig_after == 0 && !significant.empty() && (excess_before <= 0.0 || !out.improvement || *out.improvement < 0.5)) {
+  if (!out.improvement_significant && !out.after.empty() && sig_after == 0 && !significant.empty()) {
     std::vector<std::string> rivals;
     double best_confirmed = std::numeric_limits<double>::infinity();
     for (const auto& c : out.candidates) {
@@ -1101,9 +1100,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       }
     }
     out.summary += fmt::format(
-        " Every feature is back in the band after the fit, but the force history had {} misfit above its floor to remove, so the "
-        "improvement cannot be shown on it and the verdict stays unexplained{}.",
-        excess_before <= 0.0 ? "no" : "little",
+        " Every feature is back in the band after the fit, but the force history does not show the improvement (RMSE {:.3g} N "
+        "before, {:.3g} N after, floor {:.3g} N), so the verdict stays unexplained{}.",
+        out.rmse_before_N, *out.rmse_after_N, out.rmse_floor_N,
         rivals.empty() ? std::string()
                        : fmt::format("; within Δχ² 9 of the best confirmed run the features are explained about as well by {}",
                                      fmt::join(rivals, ", ")));
