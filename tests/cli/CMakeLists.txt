@@ -193,6 +193,8 @@ rampart_cli_test(diagnose-sequential-band-off 0 "verdict: no-significant-mismatc
 set_tests_properties(cli:diagnose-sequential-band cli:diagnose-sequential-band-off PROPERTIES
   DEPENDS "cli:diagnose-make-sidewall-recording;cli:diagnose-concealed-rolling")
 set_tests_properties(cli:diagnose-sequential-band-note PROPERTIES DEPENDS cli:diagnose-sequential-band)
+rampart_cli_test(diagnose-bad-max-seeds 2 "--max-seeds 3: allowed: a whole number 5..100 \\(at least --seeds\\)"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --max-seeds 3)
 # A pair: rolling resistance and a basal friction of 1.2 (for 0.4) concealed together. Rolling
 # resistance alone leaves features outside the band, so a second mechanism is tried with it and
 # kept. (With 0.8, the rolling fit alone brought every feature into the band once the fit used
