@@ -1,12 +1,16 @@
-// The laws the mechanics tests do not reach: mass-dependent restitution, sJKR cohesion, air drag
-// and local damping, each against its closed form; and generation's bad input.
+// The laws the mechanics tests do not reach: mass-dependent restitution, sJKR cohesion, air drag,
+// local damping and the epsd2 rolling spring, each against its closed form; and generation's bad
+// input.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <doctest/doctest.h>
 #include <rampart/engine/error.h>
 #include <rampart/engine/generation.h>
+#include <rampart/engine/registry.h>
 
 #include "engine_fixtures.h"
 
@@ -45,6 +49,39 @@ TEST_CASE("sJKR cohesion deepens the resting overlap to where elastic force = we
   for (int k = 0; k < 200; ++k) (residual(0.5 * (lo + hi)) > 0 ? hi : lo) = 0.5 * (lo + hi);
   CHECK(delta == doctest::Approx(lo).epsilon(1e-3));
   CHECK(delta > 4.3e-6);  // deeper than without cohesion (4.25e-6 m)
+}
+
+TEST_CASE("epsd2 rolling spring: k_r = k_t*R*^2 as LIGGGHTS 3.8, limited at mu_r*R*|F_n|") {
+  // A sphere pressed 50 µm into a plane and spun at 1 rad/s, one step of 4e-5 s: LIGGGHTS 3.8
+  // (Debian binary, this configuration) turns the spin into a torque of 3.7e-7 N·m a step,
+  // k_r = 0.0100 N·m/rad; the 2.25·k_n·μ_r²·R*² of the epsd model would give 7.3e-4.
+  ContactModelSpec spec = hertz_laws(0.5, 0.0);
+  spec.tangential = {"none", {}};
+  spec.rolling = LawChoice{"epsd2", {{"rolling_friction", 0.2}}};
+  const PairMaterial material{E, nu, E, nu};
+  const auto model = ContactModel::build(spec, material, LawRegistry::builtin(), "wall 'base'");
+  std::vector<double> history(static_cast<std::size_t>(model.history_stride()), 0.0);
+  const auto torque = [&](double delta, double spin) {
+    std::fill(history.begin(), history.end(), 0.0);
+    ContactBatch b;
+    b.n = 1, b.dt = 4e-5, b.wall = true;
+    b.nx[0] = 0, b.ny[0] = 0, b.nz[0] = 1;
+    b.delta[0] = delta, b.r_eff[0] = R, b.m_eff[0] = sphere_mass(), b.a_contact[0] = std::sqrt(R * delta);
+    b.ai[0] = R - 0.5 * delta, b.aj[0] = 0.0, b.vn[0] = 0.0;
+    b.vtx[0] = b.vty[0] = b.vtz[0] = 0.0;
+    b.wrx[0] = 0.0, b.wry[0] = spin, b.wrz[0] = 0.0;
+    b.history[0] = history.data();
+    model.apply(b);
+    return std::pair{b.mry[0], b.fn[0]};
+  };
+  const double delta = 5e-5;
+  const double kt = 8.0 * material.shear_eff_Pa() * std::sqrt(R * delta);
+  const auto [m_spring, fn] = torque(delta, 1.0);
+  CHECK(m_spring == doctest::Approx(-kt * R * R * 1.0 * 4e-5).epsilon(1e-12));
+  CHECK(-m_spring / 4e-5 == doctest::Approx(0.0100).epsilon(0.02));
+  // Spun fast, the spring is cut at the plastic limit.
+  const auto [m_limit, fn_limit] = torque(delta, 1e3);
+  CHECK(m_limit == doctest::Approx(-0.2 * R * fn_limit).epsilon(1e-12));
 }
 
 TEST_CASE("a sphere falling in still air reaches the terminal speed of the drag law") {

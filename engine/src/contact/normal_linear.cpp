@@ -1,5 +1,6 @@
 // Linear normal spring, F = k_n·δ, with a given stiffness (LIGGGHTS `model hooke/stiffness`;
-// the linear spring–dashpot of Rocky in Geosciences 2022 and of PFC in seeds 000, 001).
+// the linear spring–dashpot of Rocky in Geosciences 2022 and of PFC in seeds 000, 001). The
+// tangential stiffness it gives the contact is k_t = k_n, as LIGGGHTS's hooke model.
 #include <cmath>
 #include <numbers>
 
@@ -16,6 +17,7 @@ class Linear final : public NormalLaw {
     for (std::size_t k = 0; k < b.n; ++k) {
       b.kn[k] = k_;
       b.sn[k] = k_;
+      b.kt[k] = k_;
       b.fn[k] = k_ * b.delta[k];
     }
   }

@@ -27,6 +27,7 @@ struct ContactBatch {
   // Forces (out). fn > 0 repels. ft and mr act on i; j gets the reaction.
   double fn[capacity];          // normal force, N
   double kn[capacity];          // normal stiffness k_n = dF/dδ at this overlap, N/m
+  double kt[capacity];          // tangential stiffness the normal law gives the contact (LIGGGHTS cdata.kt), N/m
   double sn[capacity];          // stiffness the restitution damping is based on (S_n), N/m
   double gamma_n[capacity];     // normal damping coefficient, kg/s
   double ftx[capacity], fty[capacity], ftz[capacity];  // tangential force on i, N
