@@ -84,6 +84,34 @@ TEST_CASE("epsd2 rolling spring: k_r = k_t*R*^2 as LIGGGHTS 3.8, limited at mu_r
   CHECK(m_limit == doctest::Approx(-0.2 * R * fn_limit).epsilon(1e-12));
 }
 
+TEST_CASE("cohesion stays out of the friction and rolling limits, as in LIGGGHTS 3.8") {
+  // LIGGGHTS 3.8 (Debian binary), a sphere 50 µm into a plane with sjkr 2e5 J/m^3, friction 0.4,
+  // epsd2 0.2, sliding at 1 m/s or spun at 1000 rad/s: the tangential force is 0.4 and the rolling
+  // torque 0.2·R* times the elastic + damping normal force (0.0681 N), not the net −0.0888 N.
+  ContactModelSpec spec = hertz_laws(0.5, 0.4);
+  spec.rolling = LawChoice{"epsd2", {{"rolling_friction", 0.2}}};
+  spec.cohesion = LawChoice{"sjkr", {{"cohesion_energy_density", 2e5}}};
+  const PairMaterial material{E, nu, E, nu};
+  const auto model = ContactModel::build(spec, material, LawRegistry::builtin(), "wall 'base'");
+  std::vector<double> history(static_cast<std::size_t>(model.history_stride()), 0.0);
+  const double delta = 5e-5;
+  ContactBatch b;
+  b.n = 1, b.dt = 4e-5, b.wall = true;
+  b.nx[0] = 0, b.ny[0] = 0, b.nz[0] = 1;
+  b.delta[0] = delta, b.r_eff[0] = R, b.m_eff[0] = sphere_mass(), b.a_contact[0] = std::sqrt(R * delta);
+  b.ai[0] = R - 0.5 * delta, b.aj[0] = 0.0, b.vn[0] = 0.0;
+  b.vtx[0] = 1.0, b.vty[0] = 0.0, b.vtz[0] = 0.0;
+  b.wrx[0] = 0.0, b.wry[0] = 1e3, b.wrz[0] = 0.0;
+  b.history[0] = history.data();
+  model.apply(b);
+  const double elastic = 4.0 / 3.0 * material.youngs_eff_Pa() * std::sqrt(R * delta) * delta;
+  const double attraction = 2e5 * std::numbers::pi * (2.0 * R * delta - delta * delta);
+  CHECK(b.fn[0] == doctest::Approx(elastic - attraction).epsilon(1e-12));
+  CHECK(b.fn[0] < 0.0);
+  CHECK(std::abs(b.ftx[0]) == doctest::Approx(0.4 * elastic).epsilon(1e-12));
+  CHECK(std::abs(b.mry[0]) == doctest::Approx(0.2 * R * elastic).epsilon(1e-12));
+}
+
 TEST_CASE("a sphere falling in still air reaches the terminal speed of the drag law") {
   auto spec = single_sphere({0, 0, 1000.0}, {0, 0, 0}, {0, 0, -9.81}, hertz_laws(0.5, 0.0), 1e-4);
   spec.walls.clear();
