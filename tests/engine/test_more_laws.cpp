@@ -112,6 +112,30 @@ TEST_CASE("cohesion stays out of the friction and rolling limits, as in LIGGGHTS
   CHECK(std::abs(b.mry[0]) == doctest::Approx(0.2 * R * elastic).epsilon(1e-12));
 }
 
+TEST_CASE("cdt rolling torque: mu_r*R*k_n*delta along the rolling spin over the whole spin, as LIGGGHTS 3.8") {
+  // LIGGGHTS 3.8 (Debian binary), a sphere 69.14 µm into a plane, approaching at 0.45 m/s, with
+  // ω = (0, −0.1796, 1) rad/s: rolling torque 9.307e-6 N·m about y — the elastic force only (no
+  // damping), times the rolling part of the spin over all of it.
+  ContactModelSpec spec = hertz_laws(0.5, 0.0);
+  spec.tangential = {"none", {}};
+  spec.rolling = LawChoice{"cdt", {{"rolling_friction", 0.2}}};
+  const PairMaterial material{E, nu, E, nu};
+  const auto model = ContactModel::build(spec, material, LawRegistry::builtin(), "wall 'base'");
+  const double delta = 6.914e-5;
+  ContactBatch b;
+  b.n = 1, b.dt = 4e-5, b.wall = true;
+  b.nx[0] = 0, b.ny[0] = 0, b.nz[0] = 1;
+  b.delta[0] = delta, b.r_eff[0] = R, b.m_eff[0] = sphere_mass(), b.a_contact[0] = std::sqrt(R * delta);
+  b.ai[0] = R - 0.5 * delta, b.aj[0] = 0.0, b.vn[0] = 0.45;
+  b.vtx[0] = b.vty[0] = b.vtz[0] = 0.0;
+  b.wrx[0] = 0.0, b.wry[0] = -0.1796, b.wrz[0] = 1.0;
+  b.history[0] = nullptr;
+  model.apply(b);
+  CHECK(b.mry[0] == doctest::Approx(9.307e-6).epsilon(2e-3));
+  CHECK(b.mrx[0] == 0.0);
+  CHECK(b.mrz[0] == 0.0);
+}
+
 TEST_CASE("a sphere falling in still air reaches the terminal speed of the drag law") {
   auto spec = single_sphere({0, 0, 1000.0}, {0, 0, 0}, {0, 0, -9.81}, hertz_laws(0.5, 0.0), 1e-4);
   spec.walls.clear();
