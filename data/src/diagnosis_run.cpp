@@ -87,14 +87,14 @@ std::vector<Mechanism> mechanism_library(const Scenario& sc, std::vector<std::st
   {
     double nominal = 0.0;
     if (sc.particle_laws.rolling) nominal = sc.particle_laws.rolling->params.count("rolling_friction") ? sc.particle_laws.rolling->params.at("rolling_friction") : 0.0;
-    lib.push_back({"rolling_resistance", "rolling_friction", "-", "constant directional torque μ_r·R*·|F_n| at every contact (LIGGGHTS cdt)",
+    lib.push_back({"rolling_resistance", "rolling_friction", "-", "constant directional torque μ_r·R*·k_n·δ at every contact (LIGGGHTS cdt)",
                    nominal, nominal + 0.25, 0.0, 0.6, 1.0, [](Scenario& s, double x) {
                      for (auto* g : all_groups(s)) g->rolling = engine::LawChoice{"cdt", {{"rolling_friction", x}}};
                    }});
     // The same physics by the elastic–plastic spring of LIGGGHTS epsd2: at rest it holds a
     // pile by an elastic torque rather than a constant one, so deposits and late forces differ.
     // Both sub-models are tried; the better one stands for rolling_resistance.
-    lib.push_back({"rolling_resistance", "rolling_friction", "-", "elastic-plastic rolling spring, limit μ_r·R*·|F_n| (LIGGGHTS epsd2)",
+    lib.push_back({"rolling_resistance", "rolling_friction", "-", "elastic-plastic rolling spring k_r = k_t·R*², limit μ_r·R*·|F_n| (LIGGGHTS epsd2)",
                    nominal, nominal + 0.25, 0.0, 0.6, 1.0, [](Scenario& s, double x) {
                      for (auto* g : all_groups(s)) g->rolling = engine::LawChoice{"epsd2", {{"rolling_friction", x}}};
                    }});
