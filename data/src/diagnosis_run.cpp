@@ -750,6 +750,31 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       chosen.push_back(r);
       chosen_value.push_back(x);
     }
+    // The screening's Δχ² is a linear prediction with its own noise: candidates within 9 (3σ) of
+    // the best are not told apart by it, and the top few by rank may leave out the true one (a
+    // LIGGGHTS recording with sjkr cohesion moved only the deposit and the late load's height:
+    // five candidates lay within Δχ² 6.4, cohesion fifth). Those ties are confirmed as well — up to
+    // `confirm_tied` more cheap ones, not when a run budget is set — so real runs rank them.
+    if (!chosen.empty() && o.budget_runs == 0) {
+      const double best_screen = out.candidates[chosen.front()].delta_chi2;
+      std::vector<std::string> tied;
+      for (std::size_t r = chosen.back() + 1; r < out.candidates.size() && static_cast<int>(tied.size()) < o.confirm_tied; ++r) {
+        const auto& c = out.candidates[r];
+        const auto& mech = lib[order[r]];
+        if (c.delta_chi2 < 9.0 || c.delta_chi2 < best_screen - 9.0 || mech.cost_factor >= 2.0) continue;
+        double x = std::clamp(c.parameter_estimate, mech.lo, mech.hi);
+        for (const auto& p : points[order[r]]) {
+          if (std::abs(p.p - x) < 0.01 * (mech.hi - mech.lo)) x = p.p;
+        }
+        chosen.push_back(r);
+        chosen_value.push_back(x);
+        tied.push_back(fmt::format("{} (Δχ² {:.4g})", c.mechanism, c.delta_chi2));
+      }
+      if (!tied.empty()) {
+        out.notes.push_back(fmt::format("confirmation: the screening does not tell {} from the best ({:.4g}) by Δχ² 9; confirmed as well",
+                                        fmt::join(tied, ", "), best_screen));
+      }
+    }
     const auto confirm = [&](const std::vector<std::size_t>& which) {
       std::vector<Request> rq;
       for (const auto k : which) rq.push_back({order[chosen[k]], chosen_value[k], o.signature_seeds + 1});
@@ -1157,16 +1182,10 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       out.improvement ? fmt::format("{:.0f} %", 100.0 * *out.improvement) : std::string("none"),
       out.improvement_significant ? " (significant)" : " (not significant)", o.z_threshold,
       out.unexplained_features.empty() ? std::string("none") : fmt::format("{}", fmt::join(out.unexplained_features, ", ")));
-  // A mismatch in the features alone (a probe's velocity, the deposit) leaves the force history
-  // at its floor: the fit may bring every feature back without a misfit to remove there, and with
-  // so few features several mechanisms fit about alike (the tiny flume's concealed basal friction
-  // of 0.8 and restitution of 0.8 both showed only the probe velocity). Said, with the rivals.
-  // Where the force history scored no worse than the model's own seeds do against the mean of the
-  // others (the floor + 2 s.d. of those scores) it holds no evidence either way, and with no rival
-  // the features decide (flume-A, polydispersity with the count kept: the retained mass +640σ,
-  // every feature back in the band, no other candidate within 10⁵ of χ²).
-  if (!out.improvement_significant && !out.after.empty() && sig_after == 0 && !significant.empty()) {
-    std::vector<std::string> rivals;
+  // Rivals: other candidates whose confirmation run, at their screening estimate, came within
+  // Δχ² 9 (3σ) of the best one's: the recording does not tell them from the one fitted.
+  std::vector<std::string> rivals;
+  {
     double best_confirmed = std::numeric_limits<double>::infinity();
     for (const auto& c : out.candidates) {
       if (c.confirmed_chi2) best_confirmed = std::min(best_confirmed, *c.confirmed_chi2);
@@ -1176,6 +1195,22 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         rivals.push_back(fmt::format("{} (confirmed χ² {:.3g})", c.mechanism, *c.confirmed_chi2));
       }
     }
+  }
+  if (out.improvement_significant && !rivals.empty()) {
+    out.summary += fmt::format(" Caution: at their own estimates {} explain the recording about as well as {} did at its estimate "
+                               "(confirmed χ² within 9 of the best); this recording does not tell them apart.",
+                               fmt::join(rivals, ", "), best.name);
+    out.notes.push_back(fmt::format("rivals within Δχ² 9 of the best confirmed run: {}", fmt::join(rivals, ", ")));
+  }
+  // A mismatch in the features alone (a probe's velocity, the deposit) leaves the force history
+  // at its floor: the fit may bring every feature back without a misfit to remove there, and with
+  // so few features several mechanisms fit about alike (the tiny flume's concealed basal friction
+  // of 0.8 and restitution of 0.8 both showed only the probe velocity). Said, with the rivals.
+  // Where the force history scored no worse than the model's own seeds do against the mean of the
+  // others (the floor + 2 s.d. of those scores) it holds no evidence either way, and with no rival
+  // the features decide (flume-A, polydispersity with the count kept: the retained mass +640σ,
+  // every feature back in the band, no other candidate within 10⁵ of χ²).
+  if (!out.improvement_significant && !out.after.empty() && sig_after == 0 && !significant.empty()) {
     const double seed_score_sd = design::leave_one_out_rmse_sd(ens.totals);
     const double at_floor_N = out.rmse_floor_N + 2.0 * seed_score_sd;
     if (rivals.empty() && std::isfinite(seed_score_sd) && out.rmse_before_N <= at_floor_N) {
