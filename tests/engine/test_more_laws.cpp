@@ -1,7 +1,6 @@
 // The laws the mechanics tests do not reach: mass-dependent restitution, sJKR cohesion, air drag,
-// local damping and the epsd2 rolling spring, each against its closed form; and generation's bad
-// input.
-#include <algorithm>
+// local damping, each against its closed form; the epsd2 and cdt rolling laws and the friction
+// limits beside cohesion, against LIGGGHTS 3.8 single contacts; and generation's bad input.
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -51,6 +50,33 @@ TEST_CASE("sJKR cohesion deepens the resting overlap to where elastic force = we
   CHECK(delta > 4.3e-6);  // deeper than without cohesion (4.25e-6 m)
 }
 
+namespace {
+
+// One contact of a sphere (R, flume-A material) with a plane below it, run once through the laws
+// of `spec`: δ the overlap, v_n the approach speed, v_t the sliding velocity and ω the spin.
+// Returns the batch with the laws' output and the contact's history cleared beforehand.
+struct WallContact {
+  ContactBatch b;
+  std::vector<double> history;
+};
+WallContact wall_contact(const ContactModelSpec& spec, double delta, double vn, Vec3 vt, Vec3 spin) {
+  const auto model = ContactModel::build(spec, PairMaterial{E, nu, E, nu}, LawRegistry::builtin(), "wall 'base'");
+  WallContact c;
+  c.history.assign(static_cast<std::size_t>(model.history_stride()), 0.0);
+  ContactBatch& b = c.b;
+  b.n = 1, b.dt = 4e-5, b.wall = true;
+  b.nx[0] = 0, b.ny[0] = 0, b.nz[0] = 1;
+  b.delta[0] = delta, b.r_eff[0] = R, b.m_eff[0] = sphere_mass(), b.a_contact[0] = std::sqrt(R * delta);
+  b.ai[0] = R - 0.5 * delta, b.aj[0] = 0.0, b.vn[0] = vn;
+  b.vtx[0] = vt.x, b.vty[0] = vt.y, b.vtz[0] = vt.z;
+  b.wrx[0] = spin.x, b.wry[0] = spin.y, b.wrz[0] = spin.z;
+  b.history[0] = c.history.empty() ? nullptr : c.history.data();
+  model.apply(b);
+  return c;
+}
+
+}  // namespace
+
 TEST_CASE("epsd2 rolling spring: k_r = k_t*R*^2 as LIGGGHTS 3.8, limited at mu_r*R*|F_n|") {
   // A sphere pressed 50 µm into a plane and spun at 1 rad/s, one step of 4e-5 s: LIGGGHTS 3.8
   // (Debian binary, this configuration) turns the spin into a torque of 3.7e-7 N·m a step,
@@ -58,30 +84,14 @@ TEST_CASE("epsd2 rolling spring: k_r = k_t*R*^2 as LIGGGHTS 3.8, limited at mu_r
   ContactModelSpec spec = hertz_laws(0.5, 0.0);
   spec.tangential = {"none", {}};
   spec.rolling = LawChoice{"epsd2", {{"rolling_friction", 0.2}}};
-  const PairMaterial material{E, nu, E, nu};
-  const auto model = ContactModel::build(spec, material, LawRegistry::builtin(), "wall 'base'");
-  std::vector<double> history(static_cast<std::size_t>(model.history_stride()), 0.0);
-  const auto torque = [&](double delta, double spin) {
-    std::fill(history.begin(), history.end(), 0.0);
-    ContactBatch b;
-    b.n = 1, b.dt = 4e-5, b.wall = true;
-    b.nx[0] = 0, b.ny[0] = 0, b.nz[0] = 1;
-    b.delta[0] = delta, b.r_eff[0] = R, b.m_eff[0] = sphere_mass(), b.a_contact[0] = std::sqrt(R * delta);
-    b.ai[0] = R - 0.5 * delta, b.aj[0] = 0.0, b.vn[0] = 0.0;
-    b.vtx[0] = b.vty[0] = b.vtz[0] = 0.0;
-    b.wrx[0] = 0.0, b.wry[0] = spin, b.wrz[0] = 0.0;
-    b.history[0] = history.data();
-    model.apply(b);
-    return std::pair{b.mry[0], b.fn[0]};
-  };
   const double delta = 5e-5;
-  const double kt = 8.0 * material.shear_eff_Pa() * std::sqrt(R * delta);
-  const auto [m_spring, fn] = torque(delta, 1.0);
-  CHECK(m_spring == doctest::Approx(-kt * R * R * 1.0 * 4e-5).epsilon(1e-12));
-  CHECK(-m_spring / 4e-5 == doctest::Approx(0.0100).epsilon(0.02));
+  const double kt = 8.0 * PairMaterial{E, nu, E, nu}.shear_eff_Pa() * std::sqrt(R * delta);
+  const auto spring = wall_contact(spec, delta, 0.0, {0, 0, 0}, {0, 1.0, 0});
+  CHECK(spring.b.mry[0] == doctest::Approx(-kt * R * R * 1.0 * 4e-5).epsilon(1e-12));
+  CHECK(-spring.b.mry[0] / 4e-5 == doctest::Approx(0.0100).epsilon(0.02));
   // Spun fast, the spring is cut at the plastic limit.
-  const auto [m_limit, fn_limit] = torque(delta, 1e3);
-  CHECK(m_limit == doctest::Approx(-0.2 * R * fn_limit).epsilon(1e-12));
+  const auto limit = wall_contact(spec, delta, 0.0, {0, 0, 0}, {0, 1e3, 0});
+  CHECK(limit.b.mry[0] == doctest::Approx(-0.2 * R * limit.b.fn[0]).epsilon(1e-12));
 }
 
 TEST_CASE("cohesion stays out of the friction and rolling limits, as in LIGGGHTS 3.8") {
@@ -91,25 +101,14 @@ TEST_CASE("cohesion stays out of the friction and rolling limits, as in LIGGGHTS
   ContactModelSpec spec = hertz_laws(0.5, 0.4);
   spec.rolling = LawChoice{"epsd2", {{"rolling_friction", 0.2}}};
   spec.cohesion = LawChoice{"sjkr", {{"cohesion_energy_density", 2e5}}};
-  const PairMaterial material{E, nu, E, nu};
-  const auto model = ContactModel::build(spec, material, LawRegistry::builtin(), "wall 'base'");
-  std::vector<double> history(static_cast<std::size_t>(model.history_stride()), 0.0);
   const double delta = 5e-5;
-  ContactBatch b;
-  b.n = 1, b.dt = 4e-5, b.wall = true;
-  b.nx[0] = 0, b.ny[0] = 0, b.nz[0] = 1;
-  b.delta[0] = delta, b.r_eff[0] = R, b.m_eff[0] = sphere_mass(), b.a_contact[0] = std::sqrt(R * delta);
-  b.ai[0] = R - 0.5 * delta, b.aj[0] = 0.0, b.vn[0] = 0.0;
-  b.vtx[0] = 1.0, b.vty[0] = 0.0, b.vtz[0] = 0.0;
-  b.wrx[0] = 0.0, b.wry[0] = 1e3, b.wrz[0] = 0.0;
-  b.history[0] = history.data();
-  model.apply(b);
-  const double elastic = 4.0 / 3.0 * material.youngs_eff_Pa() * std::sqrt(R * delta) * delta;
+  const auto c = wall_contact(spec, delta, 0.0, {1.0, 0, 0}, {0, 1e3, 0});
+  const double elastic = 4.0 / 3.0 * PairMaterial{E, nu, E, nu}.youngs_eff_Pa() * std::sqrt(R * delta) * delta;
   const double attraction = 2e5 * std::numbers::pi * (2.0 * R * delta - delta * delta);
-  CHECK(b.fn[0] == doctest::Approx(elastic - attraction).epsilon(1e-12));
-  CHECK(b.fn[0] < 0.0);
-  CHECK(std::abs(b.ftx[0]) == doctest::Approx(0.4 * elastic).epsilon(1e-12));
-  CHECK(std::abs(b.mry[0]) == doctest::Approx(0.2 * R * elastic).epsilon(1e-12));
+  CHECK(c.b.fn[0] == doctest::Approx(elastic - attraction).epsilon(1e-12));
+  CHECK(c.b.fn[0] < 0.0);
+  CHECK(std::abs(c.b.ftx[0]) == doctest::Approx(0.4 * elastic).epsilon(1e-12));
+  CHECK(std::abs(c.b.mry[0]) == doctest::Approx(0.2 * R * elastic).epsilon(1e-12));
 }
 
 TEST_CASE("cdt rolling torque: mu_r*R*k_n*delta along the rolling spin over the whole spin, as LIGGGHTS 3.8") {
@@ -119,21 +118,10 @@ TEST_CASE("cdt rolling torque: mu_r*R*k_n*delta along the rolling spin over the 
   ContactModelSpec spec = hertz_laws(0.5, 0.0);
   spec.tangential = {"none", {}};
   spec.rolling = LawChoice{"cdt", {{"rolling_friction", 0.2}}};
-  const PairMaterial material{E, nu, E, nu};
-  const auto model = ContactModel::build(spec, material, LawRegistry::builtin(), "wall 'base'");
-  const double delta = 6.914e-5;
-  ContactBatch b;
-  b.n = 1, b.dt = 4e-5, b.wall = true;
-  b.nx[0] = 0, b.ny[0] = 0, b.nz[0] = 1;
-  b.delta[0] = delta, b.r_eff[0] = R, b.m_eff[0] = sphere_mass(), b.a_contact[0] = std::sqrt(R * delta);
-  b.ai[0] = R - 0.5 * delta, b.aj[0] = 0.0, b.vn[0] = 0.45;
-  b.vtx[0] = b.vty[0] = b.vtz[0] = 0.0;
-  b.wrx[0] = 0.0, b.wry[0] = -0.1796, b.wrz[0] = 1.0;
-  b.history[0] = nullptr;
-  model.apply(b);
-  CHECK(b.mry[0] == doctest::Approx(9.307e-6).epsilon(2e-3));
-  CHECK(b.mrx[0] == 0.0);
-  CHECK(b.mrz[0] == 0.0);
+  const auto c = wall_contact(spec, 6.914e-5, 0.45, {0, 0, 0}, {0, -0.1796, 1.0});
+  CHECK(c.b.mry[0] == doctest::Approx(9.307e-6).epsilon(2e-3));
+  CHECK(c.b.mrx[0] == 0.0);
+  CHECK(c.b.mrz[0] == 0.0);
 }
 
 TEST_CASE("a sphere falling in still air reaches the terminal speed of the drag law") {
