@@ -738,17 +738,18 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     run.phase = "confirm";
     std::vector<std::size_t> chosen;  // the ranks to confirm, each at its value
     std::vector<double> chosen_value;
-    for (std::size_t r = 0; r < out.candidates.size() && chosen.size() < static_cast<std::size_t>(o.confirm_candidates); ++r) {
-      const auto& c = out.candidates[r];
-      if (c.delta_chi2 < 9.0) continue;
+    const auto choose = [&](std::size_t r) {
       const auto& mech = lib[order[r]];
-      double x = std::clamp(c.parameter_estimate, mech.lo, mech.hi);
+      double x = std::clamp(out.candidates[r].parameter_estimate, mech.lo, mech.hi);
       // An estimate within 1 % of the range of a value already run is that value: its seeds add up.
       for (const auto& p : points[order[r]]) {
         if (std::abs(p.p - x) < 0.01 * (mech.hi - mech.lo)) x = p.p;
       }
       chosen.push_back(r);
       chosen_value.push_back(x);
+    };
+    for (std::size_t r = 0; r < out.candidates.size() && chosen.size() < static_cast<std::size_t>(o.confirm_candidates); ++r) {
+      if (out.candidates[r].delta_chi2 >= 9.0) choose(r);
     }
     // The screening's Δχ² is a linear prediction with its own noise: candidates within 9 (3σ) of
     // the best are not told apart by it, and the top few by rank may leave out the true one (a
@@ -760,14 +761,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       std::vector<std::string> tied;
       for (std::size_t r = chosen.back() + 1; r < out.candidates.size() && static_cast<int>(tied.size()) < o.confirm_tied; ++r) {
         const auto& c = out.candidates[r];
-        const auto& mech = lib[order[r]];
-        if (c.delta_chi2 < 9.0 || c.delta_chi2 < best_screen - 9.0 || mech.cost_factor >= 2.0) continue;
-        double x = std::clamp(c.parameter_estimate, mech.lo, mech.hi);
-        for (const auto& p : points[order[r]]) {
-          if (std::abs(p.p - x) < 0.01 * (mech.hi - mech.lo)) x = p.p;
-        }
-        chosen.push_back(r);
-        chosen_value.push_back(x);
+        if (c.delta_chi2 < 9.0 || c.delta_chi2 < best_screen - 9.0 || lib[order[r]].cost_factor >= 2.0) continue;
+        choose(r);
         tied.push_back(fmt::format("{} (Δχ² {:.4g})", c.mechanism, c.delta_chi2));
       }
       if (!tied.empty()) {
