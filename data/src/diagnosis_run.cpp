@@ -736,6 +736,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // fit's first evaluation.
   if (explains && !o.quick && o.confirm_candidates > 0) {
     run.phase = "confirm";
+    // A candidate costing this many scenario runs a seed or more (the clumps) is confirmed last.
+    const auto costly = [&](std::size_t r) { return lib[order[r]].cost_factor >= 2.0; };
     std::vector<std::size_t> chosen;  // the ranks to confirm, each at its value
     std::vector<double> chosen_value;
     const auto choose = [&](std::size_t r) {
@@ -761,7 +763,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       std::vector<std::string> tied;
       for (std::size_t r = chosen.back() + 1; r < out.candidates.size() && static_cast<int>(tied.size()) < o.confirm_tied; ++r) {
         const auto& c = out.candidates[r];
-        if (c.delta_chi2 < 9.0 || c.delta_chi2 < best_screen - 9.0 || lib[order[r]].cost_factor >= 2.0) continue;
+        if (c.delta_chi2 < 9.0 || c.delta_chi2 < best_screen - 9.0 || costly(r)) continue;
         choose(r);
         tied.push_back(fmt::format("{} (Δχ² {:.4g})", c.mechanism, c.delta_chi2));
       }
@@ -784,8 +786,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     };
     // A costly candidate (clumps: several run-equivalents a seed) is confirmed after the others,
     // and only while its screening could still match the best of them that explains.
-    std::vector<std::size_t> cheap, costly;
-    for (std::size_t k = 0; k < chosen.size(); ++k) (lib[order[chosen[k]]].cost_factor >= 2.0 ? costly : cheap).push_back(k);
+    std::vector<std::size_t> cheap, dear;
+    for (std::size_t k = 0; k < chosen.size(); ++k) (costly(chosen[k]) ? dear : cheap).push_back(k);
     confirm(cheap);
     const CandidateResult* best_cheap = nullptr;
     for (const auto k : cheap) {
@@ -793,7 +795,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (*c.confirmed_chi2 + 2.0 <= out.chi2_nominal - 9.0 && (!best_cheap || *c.confirmed_chi2 < *best_cheap->confirmed_chi2)) best_cheap = &c;
     }
     std::vector<std::size_t> still_open;
-    for (const auto k : costly) {
+    for (const auto k : dear) {
       const auto& c = out.candidates[chosen[k]];
       if (best_cheap && design::screening_out_of_reach(c.fit.chi2, best_cheap->fit.chi2)) {
         out.notes.push_back(fmt::format("confirmation: {} not re-run (it costs {:.3g} runs a seed): its screening χ² {:.4g} stays more than "

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
+#include <utility>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -120,6 +120,20 @@ double sensor_noise_sd(const ForceRecord& rec, double t_before_s) {
   return 1.4826 * d[d.size() / 2] / std::sqrt(2.0);
 }
 
+namespace {
+
+// Mean and sample standard deviation (n − 1); NaN mean when empty, NaN s.d. below two values.
+std::pair<double, double> sample_mean_sd(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m += x;
+  m = v.empty() ? nan : m / static_cast<double>(v.size());
+  double ss = 0.0;
+  for (double x : v) ss += (x - m) * (x - m);
+  return {m, v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : nan};
+}
+
+}  // namespace
+
 FeatureStats feature_stats(const std::vector<std::vector<Feature>>& runs) {
   FeatureStats st;
   if (runs.empty()) return st;
@@ -132,13 +146,9 @@ FeatureStats feature_stats(const std::vector<std::vector<Feature>>& runs) {
       if (r.size() != k || r[i].name != st.names.back()) throw std::logic_error("feature_stats: runs with different features");
       if (std::isfinite(r[i].value)) v.push_back(r[i].value);
     }
-    double m = 0.0;
-    for (double x : v) m += x;
-    m = v.empty() ? nan : m / static_cast<double>(v.size());
-    double ss = 0.0;
-    for (double x : v) ss += (x - m) * (x - m);
+    const auto [m, sd] = sample_mean_sd(v);
     st.mean.push_back(m);
-    st.sd.push_back(v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : nan);
+    st.sd.push_back(sd);
     st.n.push_back(v.size());
   }
   return st;
@@ -300,11 +310,7 @@ double leave_one_out_rmse(const std::vector<std::vector<double>>& seeds) {
 
 double leave_one_out_rmse_sd(const std::vector<std::vector<double>>& seeds) {
   if (seeds.size() < 3) return nan;
-  const std::vector<double> r = leave_one_out_scores(seeds);
-  const double m = std::accumulate(r.begin(), r.end(), 0.0) / static_cast<double>(r.size());
-  double ss = 0.0;
-  for (double x : r) ss += (x - m) * (x - m);
-  return std::sqrt(ss / static_cast<double>(r.size() - 1));
+  return sample_mean_sd(leave_one_out_scores(seeds)).second;
 }
 
 double best_time_shift_s(std::span<const double> rec, std::span<const double> model, double dt, double max_shift_s) {
