@@ -22,7 +22,8 @@ namespace rampart::cli {
 
 std::shared_ptr<ValidateOptions> setup_validate(CLI::App& app) {
   auto o = std::make_shared<ValidateOptions>();
-  auto* sub = app.add_subcommand("validate", "Run the validation rows (data/validation.toml) and regenerate docs/validation.md");
+  auto* sub = app.add_subcommand("validate", "Run the validation rows (data/validation.toml, or --plan) and regenerate docs/validation.md");
+  sub->add_option("--plan", o->plan, "A validation plan of your own, in data/validation.toml's format (default: that file)");
   sub->add_option("--rows", o->rows, "Comma-separated cases to run (default: all); the others keep their last results");
   sub->add_option("--runs", o->runs, "Folder of the runs (<scenario>/seed-<k>/); a complete run of the same scenario text is reused");
   sub->add_option("--results", o->results, "Folder of the per-row result files (default docs/validation)");
@@ -34,7 +35,7 @@ std::shared_ptr<ValidateOptions> setup_validate(CLI::App& app) {
 }
 
 int run_validate(const ValidateOptions& o) {
-  const auto plan = data::load_validation_plan();
+  const auto plan = o.plan.empty() ? data::load_validation_plan() : data::load_validation_plan(o.plan);
   if (o.list) {
     reports::TextTable t({"case", "scenarios", "seeds", "source"});
     for (const auto& r : plan) t.row({r.case_name, fmt::format("{}", fmt::join(r.scenarios(), ", ")), std::to_string(r.seeds), r.source});

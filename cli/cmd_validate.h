@@ -8,6 +8,7 @@
 namespace rampart::cli {
 
 struct ValidateOptions {
+  std::string plan;                 // a validation plan file; empty: the embedded data/validation.toml
   std::string rows;                 // comma-separated cases; empty: all
   std::string runs = "validation-runs";
   std::string results = "docs/validation";

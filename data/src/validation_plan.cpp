@@ -1,5 +1,9 @@
 #include <rampart/data/validation_plan.h>
 
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
 #include <fmt/format.h>
 #include <rampart/data/embedded.h>
 #include <rampart/engine/error.h>
@@ -23,13 +27,33 @@ std::vector<std::string> ValidationRow::scenarios() const {
   return s;
 }
 
+namespace {
+
+// A plan can come from the user (--plan), so a misspelt key is an error, not a check left out.
+void reject_unknown_keys(const toml::table& t, std::initializer_list<std::string_view> allowed, const std::string& origin,
+                         std::string_view what) {
+  for (auto&& [k, node] : t) {
+    bool known = false;
+    for (const auto a : allowed) known = known || k.str() == a;
+    if (!known) {
+      throw InputError(fmt::format("{}:{}: {}: unknown key in {}; allowed: {}", origin, node.source().begin.line, k.str(), what,
+                                   fmt::join(allowed, ", ")));
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<ValidationRow> parse_validation_plan(std::string_view text, const std::string& origin) {
   const toml::table root = parse_toml(text, origin);
+  reject_unknown_keys(root, {"row"}, origin, "the plan");
   std::vector<ValidationRow> rows;
   const toml::array* arr = root["row"].as_array();
   if (!arr) throw InputError(fmt::format("{}: no [[row]] tables", origin));
   for (const auto& node : *arr) {
+    if (!node.is_table()) throw InputError(fmt::format("{}:{}: row: must be a [[row]] table", origin, node.source().begin.line));
     const auto& t = *node.as_table();
+    reject_unknown_keys(t, {"case", "scenario", "source", "seeds", "also", "checks"}, origin, "a [[row]]");
     const auto where = [&](const toml::node& n) { return fmt::format("{}:{}", origin, n.source().begin.line); };
     ValidationRow r;
     r.case_name = t["case"].value_or(std::string());
@@ -45,7 +69,10 @@ std::vector<ValidationRow> parse_validation_plan(std::string_view text, const st
     const auto* checks = t["checks"].as_array();
     if (!checks) throw InputError(fmt::format("{}: row '{}' has no checks", where(node), r.case_name));
     for (const auto& cn : *checks) {
+      if (!cn.is_table()) throw InputError(fmt::format("{}: checks: each check must be an inline table {{ key = ... }}", where(cn)));
       const auto& c = *cn.as_table();
+      reject_unknown_keys(c, {"key", "scenario", "per_width", "relative_to", "mean", "sd", "n_sd", "value", "range", "rel_tol"},
+                          origin, "a check");
       ValidationCheck k;
       std::string key = c["key"].value_or(std::string());
       if (const auto b = key.find('['); b != std::string::npos) {
@@ -83,6 +110,14 @@ std::vector<ValidationRow> load_validation_plan() {
   const auto text = find_embedded("validation.toml");
   if (!text) throw IoError("the embedded validation plan (data/validation.toml) is missing from this build");
   return parse_validation_plan(*text, "embedded:validation.toml");
+}
+
+std::vector<ValidationRow> load_validation_plan(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot read this validation plan (a TOML file of [[row]] tables)", file.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_validation_plan(text.str(), file.string());
 }
 
 }  // namespace rampart::data

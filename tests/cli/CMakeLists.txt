@@ -100,17 +100,22 @@ add_test(NAME cli:simulate-interrupted
           -DRC=130 "-DREGEX=flume-a-peer-packing: PARTIAL.*partial: interrupted at t = "
           -DPRESENT=sim-interrupted/summary.json "-DWORK=${work}" -P ${run})
 
-# The flume-a validation row, as `rampart validate --rows flume-a` runs it: ten seeds, each
-# inserted and settled as SCENARIO.md §5 (one test each, so ctest spreads them over the cores),
-# then the comparison with the LIGGGHTS ensemble: every quantity within 2 sigma.
-foreach(seed 1 2 3 4 5 6 7 8 9 10)
+# The flume-a validation row's small version (the full row, ten seeds, is in tests/long): three
+# seeds, each inserted and settled as SCENARIO.md §5 (one test each, so ctest spreads them over
+# the cores), then the comparison with the LIGGGHTS ensemble, each quantity within 2 sigma, for
+# the quantities three seeds can judge (tests/cli/validation-flume-a-3-seeds.toml says which).
+foreach(seed 1 2 3)
   rampart_cli_test(validation-flume-a-seed-${seed} 0 "flume-a: done \\(seed ${seed}, 8000 particles, 62500 steps"
     ARGS simulate flume-a --seed ${seed} --out validation-runs/flume-a/seed-${seed} --threads 1 --quiet)
   set_tests_properties(cli:validation-flume-a-seed-${seed} PROPERTIES FIXTURES_SETUP flume_a_runs)
 endforeach()
-rampart_cli_test(validation-flume-a 0 "flume-a \\(10 seeds\\): pass.*wrote validation.md"
-  ARGS validate --rows flume-a --runs validation-runs --results validation-results --doc validation.md)
-set_tests_properties(cli:validation-flume-a PROPERTIES FIXTURES_REQUIRED flume_a_runs)
+rampart_cli_test(validation-flume-a-3-seeds 0 "flume-a \\(3 seeds\\): pass.*wrote validation.md"
+  ARGS validate --plan ${CMAKE_CURRENT_SOURCE_DIR}/validation-flume-a-3-seeds.toml --rows flume-a --runs validation-runs
+       --results validation-results --doc validation.md)
+set_tests_properties(cli:validation-flume-a-3-seeds PROPERTIES FIXTURES_REQUIRED flume_a_runs)
+rampart_cli_test(validate-plan-unknown-key 2 "validation-plan-typo.toml:6: sdev: unknown key in a check; allowed: key, scenario"
+  ARGS validate --plan ${CMAKE_CURRENT_SOURCE_DIR}/validation-plan-typo.toml --list)
+rampart_cli_test(validate-plan-missing 2 "no-such-plan.toml: cannot read this validation plan" ARGS validate --plan no-such-plan.toml --list)
 rampart_cli_test(validate-unknown-row 2 "--rows flume-b: no row 'flume-b'; allowed: flume-a, flume-a-peer-packing" ARGS validate --rows flume-b)
 rampart_cli_test(hand-check-report-bad-extension 2 "^rampart: error: --report r.txt: allowed: a path ending in .pdf" ABSENT r.txt
   ARGS hand-check --case innsbruck-steel-30 --report r.txt)

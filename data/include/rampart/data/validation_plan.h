@@ -1,6 +1,7 @@
 #pragma once
 // The validation table's rows (data/validation.toml): which scenario, how many seeds, which
 // summary quantities against which published targets and tolerances.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -32,5 +33,6 @@ struct ValidationRow {
 
 std::vector<ValidationRow> parse_validation_plan(std::string_view text, const std::string& origin);
 std::vector<ValidationRow> load_validation_plan();  // the embedded data/validation.toml
+std::vector<ValidationRow> load_validation_plan(const std::filesystem::path& file);  // another plan, same format
 
 }  // namespace rampart::data
