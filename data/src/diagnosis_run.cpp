@@ -729,6 +729,63 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // and it beats doing nothing by the information criterion.
   bool explains = !out.candidates.empty() && out.candidates.front().delta_chi2 >= 9.0 && out.candidates.front().fit.aic < chi2_none;
 
+  // The fit's search, for any candidate m (the best one's fit in step 3, the refinement in 2c).
+  // Its surrogate (design::interpolated_misfit): peer-02 showed why not a parabola through χ²,
+  // which fell 80-fold from μ = 0 to 0.5 and rose sixfold to 1.0; the parabola's vertex lay at
+  // 0.75, between two values each ten times worse than 0.5.
+  const auto evaluations_of = [&](std::size_t m) {
+    std::vector<design::Evaluation> ev;
+    for (const auto& p : points[m]) {
+      if (!p.features.empty()) {
+        ev.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size())});
+      }
+    }
+    return ev;
+  };
+  const auto surrogate_of = [&](std::size_t m, std::size_t left_out = none_left_out) {
+    return design::interpolated_misfit(evaluations_of(m), [&](const std::vector<double>& means, const std::vector<double>& ser, double k) {
+      double var = 0.0;
+      const double c = chi2_without(means, ser, k, left_out, &var);
+      return design::MisfitValue{c, std::sqrt(var)};
+    });
+  };
+  const double nu = std::max(1.0, static_cast<double>(out.before.size()) + out.t_s.back() / o.window_s - 1.0);
+  // The next value to run: the surrogate's minimum, or a step outward while the misfit falls.
+  const auto next_value_of = [&](std::size_t m) -> std::optional<double> {
+    const Mechanism& mech = lib[m];
+    const double tol = 0.01 * (mech.hi - mech.lo);
+    const auto mm = design::misfit_minimum(surrogate_of(m), nu, mech.lo, mech.hi);
+    std::vector<double> xs;
+    for (const auto& p : points[m]) xs.push_back(p.p);
+    std::sort(xs.begin(), xs.end());
+    double x = mm.value;
+    const double tenth = 0.1 * (mech.hi - mech.lo);
+    if (mm.at_end && xs.size() >= 2) {
+      // The misfit falls towards an end of what has been run: step outward by the last spacing,
+      // and by at least a tenth of the range (two values close together give no direction).
+      const double end = mm.at_low_end ? xs.front() : xs.back(), inner = mm.at_low_end ? xs[1] : xs[xs.size() - 2];
+      const double step = std::max(std::abs(end - inner), tenth);
+      x = std::clamp(end + (mm.at_low_end ? -step : step), mech.lo, mech.hi);
+    } else if (std::any_of(xs.begin(), xs.end(), [&](double p) { return std::abs(p - x) < tol; })) {
+      // The minimum is at a value already run (or between values run close together): its
+      // neighbours must be within a tenth of the range before the surrogate is trusted there, so
+      // the wider side is probed a tenth away (peer-01: runs at 0, 0.25 and 0.257 left the
+      // response between 0 and 0.25 to a straight line, and the fit stopped at 0.254).
+      double below = mech.lo, above = mech.hi;
+      for (double p : xs) {
+        if (p < x - tol) below = std::max(below, p);
+        if (p > x + tol) above = std::min(above, p);
+      }
+      const double gap_below = x - below, gap_above = above - x;
+      if (std::max(gap_below, gap_above) <= tenth + tol) return std::nullopt;
+      x = std::clamp(gap_above >= gap_below ? x + tenth : x - tenth, mech.lo, mech.hi);
+    }
+    for (double p : xs) {
+      if (std::abs(p - x) < tol) return std::nullopt;
+    }
+    return x;
+  };
+
   // 2b. Confirmation: a signature is linear and measured at one value, so two mechanisms can
   // screen alike and differ once run. The best few (each at least a 3σ screening effect) are
   // re-run at their estimates with signature_seeds + 1 seeds and ranked again by the fit's χ²
@@ -807,6 +864,54 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       }
     }
     confirm(still_open);
+    // 2c. Refinement: a confirmed value is the linear screening's estimate, and where the response
+    // is not linear it lies off the candidate's own minimum, so the ranking would set one candidate
+    // near its best against another far from it (a LIGGGHTS recording with sjkr cohesion 25 000
+    // J/m³: cohesion confirmed at its estimate 17 650 scored χ² 69, particle friction 27 near its
+    // minimum, and particle friction was fitted). Every continuous, cheap candidate whose
+    // confirmed run removes at least half as much misfit as the best confirmed one takes
+    // `refine_steps` steps of the fit's search, each with signature_seeds + 1 seeds, and is scored
+    // by the best of its runs with that many seeds. The best one's steps are the fit's first.
+    if (o.refine_steps > 0 && o.budget_runs == 0) {
+      double best_confirmed = std::numeric_limits<double>::infinity();
+      for (const auto r : chosen) best_confirmed = std::min(best_confirmed, out.candidates[r].confirmed_chi2.value_or(best_confirmed));
+      const double removed_best = out.chi2_nominal - best_confirmed;
+      std::vector<std::size_t> race;  // ranks
+      for (const auto r : chosen) {
+        const auto& c = out.candidates[r];
+        if (!c.confirmed_chi2 || lib[order[r]].discrete || costly(r)) continue;
+        if (out.chi2_nominal - *c.confirmed_chi2 >= std::max(9.0, 0.5 * removed_best)) race.push_back(r);
+      }
+      if (race.size() >= 2) {
+        run.phase = "refine";
+        for (int step = 0; step < o.refine_steps; ++step) {
+          std::vector<Request> rq;
+          for (const auto r : race) {
+            if (const auto x = next_value_of(order[r])) rq.push_back({order[r], *x, o.signature_seeds + 1});
+          }
+          if (rq.empty()) break;
+          ensure(rq);
+        }
+        std::vector<std::string> moved;
+        for (const auto r : race) {
+          auto& c = out.candidates[r];
+          const double was_value = *c.confirmed_value, was_chi2 = *c.confirmed_chi2;
+          for (const auto& p : points[order[r]]) {
+            if (static_cast<int>(p.features.size()) <= o.signature_seeds || same_value(p.p, c.nominal)) continue;
+            const double chi2 = chi2_at(p);
+            if (chi2 < *c.confirmed_chi2) {
+              c.confirmed_chi2 = chi2, c.confirmed_value = p.p;
+              c.confirmed_seeds = static_cast<int>(p.features.size());
+            }
+          }
+          moved.push_back(fmt::format("{} χ² {:.4g} at {:.4g} → {:.4g} at {:.4g}", c.mechanism, was_chi2, was_value, *c.confirmed_chi2,
+                                      *c.confirmed_value));
+        }
+        out.notes.push_back(fmt::format("refinement: {} candidates each remove at least half the best's misfit; one step of the fit's "
+                                        "search each before ranking: {}",
+                                        race.size(), fmt::join(moved, "; ")));
+      }
+    }
     rank_by([](const CandidateResult& c) {
       return c.confirmed_chi2 ? *c.confirmed_chi2 + 2.0 : std::numeric_limits<double>::infinity();
     });
@@ -843,59 +948,10 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   DiagnosisResult::Selected sel;
   sel.mechanism = best.name, sel.parameter = best.parameter, sel.unit = best.unit;
   const auto& pts = points[best_index];
-  // The fit's surrogate (design::interpolated_misfit): peer-02 showed why not a parabola through
-  // χ², which fell 80-fold from μ = 0 to 0.5 and rose sixfold to 1.0; the parabola's vertex lay
-  // at 0.75, between two values each ten times worse than 0.5.
-  const auto evaluations = [&] {
-    std::vector<design::Evaluation> ev;
-    for (const auto& p : pts) {
-      if (!p.features.empty()) {
-        ev.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size())});
-      }
-    }
-    return ev;
-  };
-  const auto surrogate = [&](std::size_t left_out = none_left_out) {
-    return design::interpolated_misfit(evaluations(), [&](const std::vector<double>& m, const std::vector<double>& ser, double k) {
-      double var = 0.0;
-      const double c = chi2_without(m, ser, k, left_out, &var);
-      return design::MisfitValue{c, std::sqrt(var)};
-    });
-  };
+  const auto evaluations = [&] { return evaluations_of(best_index); };
+  const auto surrogate = [&](std::size_t left_out = none_left_out) { return surrogate_of(best_index, left_out); };
+  const auto next_value = [&] { return next_value_of(best_index); };
   const double tol = 0.01 * (best.hi - best.lo);
-  const double nu = std::max(1.0, static_cast<double>(out.before.size()) + out.t_s.back() / o.window_s - 1.0);
-  const auto next_value = [&]() -> std::optional<double> {
-    const auto m = design::misfit_minimum(surrogate(), nu, best.lo, best.hi);
-    std::vector<double> xs;
-    for (const auto& p : pts) xs.push_back(p.p);
-    std::sort(xs.begin(), xs.end());
-    double x = m.value;
-    const double tenth = 0.1 * (best.hi - best.lo);
-    if (m.at_end && xs.size() >= 2) {
-      // The misfit falls towards an end of what has been run: step outward by the last spacing,
-      // and by at least a tenth of the range (two values close together give no direction).
-      const double end = m.at_low_end ? xs.front() : xs.back(), inner = m.at_low_end ? xs[1] : xs[xs.size() - 2];
-      const double step = std::max(std::abs(end - inner), tenth);
-      x = std::clamp(end + (m.at_low_end ? -step : step), best.lo, best.hi);
-    } else if (std::any_of(xs.begin(), xs.end(), [&](double p) { return std::abs(p - x) < tol; })) {
-      // The minimum is at a value already run (or between values run close together): its
-      // neighbours must be within a tenth of the range before the surrogate is trusted there, so
-      // the wider side is probed a tenth away (peer-01: runs at 0, 0.25 and 0.257 left the
-      // response between 0 and 0.25 to a straight line, and the fit stopped at 0.254).
-      double below = best.lo, above = best.hi;
-      for (double p : xs) {
-        if (p < x - tol) below = std::max(below, p);
-        if (p > x + tol) above = std::min(above, p);
-      }
-      const double gap_below = x - below, gap_above = above - x;
-      if (std::max(gap_below, gap_above) <= tenth + tol) return std::nullopt;
-      x = std::clamp(gap_above >= gap_below ? x + tenth : x - tenth, best.lo, best.hi);
-    }
-    for (double p : xs) {
-      if (std::abs(p - x) < tol) return std::nullopt;
-    }
-    return x;
-  };
   run.phase = "fit";
   std::optional<double> next = std::clamp(cand.parameter_estimate, best.lo, best.hi);
   for (const auto& p : pts) {

@@ -3,12 +3,12 @@ set(run ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${work})
 
-# rampart_cli_test(NAME RC REGEX [ABSENT file] ARGS ...)
+# rampart_cli_test(NAME RC REGEX [ABSENT file] [PRESENT file [PRESENT_REGEX regex]] ARGS ...)
 function(rampart_cli_test name rc regex)
-  cmake_parse_arguments(T "" "ABSENT;PRESENT" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "ABSENT;PRESENT;PRESENT_REGEX" "ARGS" ${ARGN})
   add_test(NAME cli:${name}
     COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:rampart>" "-DARGS=${T_ARGS}" "-DRC=${rc}" "-DREGEX=${regex}"
-            "-DABSENT=${T_ABSENT}" "-DPRESENT=${T_PRESENT}" "-DWORK=${work}" -P ${run})
+            "-DABSENT=${T_ABSENT}" "-DPRESENT=${T_PRESENT}" "-DPRESENT_REGEX=${T_PRESENT_REGEX}" "-DWORK=${work}" -P ${run})
   # ctest runs two tests on two cores and the diagnoses use two threads: OpenMP workers that
   # spin while they wait would take the core of the test beside them.
   set_tests_properties(cli:${name} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
@@ -209,8 +209,10 @@ rampart_cli_test(diagnose-bad-max-seeds 2 "--max-seeds 3: allowed: a whole numbe
 # is alike (docs/validation-notes.md): the test holds the pair step's working, not its naming.
 set(tiny_rolling_basal ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-rolling-basal.toml)
 rampart_cli_test(diagnose-make-pair-recording 0 "tiny-rolling-basal: done \\(seed 77" ARGS simulate ${tiny_rolling_basal} --seed 77 --out diag-rec-pair --threads 1 --quiet)
+# Three confirmed candidates each remove at least half the best's misfit here, so each takes a
+# step of the fit's search before the ranking (the refinement).
 rampart_cli_test(diagnose-pair 0 "1 +rolling_resistance .*pair: [a-z_]+ friction = [0-9.]+ with rolling_resistance kept.*verdict: explained"
-  PRESENT diag-pair/diagnosis.json ARGS diagnose ${tiny} diag-rec-pair/force.csv --probe diag-rec-pair/probe-upstream.csv --out diag-pair
+  PRESENT diag-pair/diagnosis.json PRESENT_REGEX "refinement: [2-9] candidates each remove at least half" ARGS diagnose ${tiny} diag-rec-pair/force.csv --probe diag-rec-pair/probe-upstream.csv --out diag-pair
   --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-pair PROPERTIES DEPENDS "cli:diagnose-make-pair-recording;cli:diagnose-concealed-rolling")
 rampart_cli_test(diagnose-bad-run-cache 3 "--run-cache .*recording-ok.csv/cache: cannot create the folder.*allowed: a folder that can be created"

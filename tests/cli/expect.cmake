@@ -1,5 +1,6 @@
 # Runs EXE with ARGS in WORK; checks the exit code RC, that stdout+stderr match REGEX, that
-# ABSENT does not exist afterwards (no half-written output) and PRESENT does.
+# ABSENT does not exist afterwards (no half-written output) and PRESENT does; with PRESENT_REGEX,
+# that PRESENT's text matches it too.
 if(ABSENT)
   file(REMOVE "${WORK}/${ABSENT}")
 endif()
@@ -33,4 +34,11 @@ foreach(named ${ABSENT} ${PRESENT})
     message(FATAL_ERROR "temporary files left behind: ${leftovers}")
   endif()
 endforeach()
+if(PRESENT_REGEX)
+  file(READ "${WORK}/${PRESENT}" present_text)
+  string(REPLACE "\n" " " present_flat "${present_text}")
+  if(NOT present_flat MATCHES "${PRESENT_REGEX}")
+    message(FATAL_ERROR "${PRESENT} does not match '${PRESENT_REGEX}'")
+  endif()
+endif()
 message(STATUS "ok: ${flat}")
