@@ -29,15 +29,51 @@ std::vector<std::string> ValidationRow::scenarios() const {
 
 namespace {
 
-// A plan can come from the user (--plan), so a misspelt key is an error, not a check left out.
-void reject_unknown_keys(const toml::table& t, std::initializer_list<std::string_view> allowed, const std::string& origin,
-                         std::string_view what) {
+// A plan can come from the user (--plan), so a misspelt key or a value of the wrong kind is an
+// error, not a check left out or a default taken.
+enum class Kind { text, whole_number, number, flag, list };
+struct KeySpec {
+  std::string_view name;
+  Kind kind;
+};
+
+bool is_kind(const toml::node& n, Kind k) {
+  switch (k) {
+    case Kind::text: return n.is_string();
+    case Kind::whole_number: return n.is_integer();
+    case Kind::number: return n.is_number();
+    case Kind::flag: return n.is_boolean();
+    case Kind::list: return n.is_array();
+  }
+  return false;
+}
+
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::text: return "a string";
+    case Kind::whole_number: return "a whole number";
+    case Kind::number: return "a number";
+    case Kind::flag: return "true or false";
+    case Kind::list: return "a list [...]";
+  }
+  return "";
+}
+
+void check_keys(const toml::table& t, std::initializer_list<KeySpec> allowed, const std::string& origin, std::string_view what) {
   for (auto&& [k, node] : t) {
-    bool known = false;
-    for (const auto a : allowed) known = known || k.str() == a;
-    if (!known) {
+    const KeySpec* spec = nullptr;
+    for (const auto& a : allowed) spec = k.str() == a.name ? &a : spec;
+    if (!spec) {
+      std::vector<std::string_view> names;
+      for (const auto& a : allowed) names.push_back(a.name);
       throw InputError(fmt::format("{}:{}: {}: unknown key in {}; allowed: {}", origin, node.source().begin.line, k.str(), what,
-                                   fmt::join(allowed, ", ")));
+                                   fmt::join(names, ", ")));
+    }
+    if (!is_kind(node, spec->kind)) {
+      std::ostringstream value;
+      node.visit([&](const auto& v) { value << v; });
+      throw InputError(fmt::format("{}:{}: {} = {}: must be {}", origin, node.source().begin.line, k.str(), value.str(),
+                                   kind_name(spec->kind)));
     }
   }
 }
@@ -46,14 +82,17 @@ void reject_unknown_keys(const toml::table& t, std::initializer_list<std::string
 
 std::vector<ValidationRow> parse_validation_plan(std::string_view text, const std::string& origin) {
   const toml::table root = parse_toml(text, origin);
-  reject_unknown_keys(root, {"row"}, origin, "the plan");
+  check_keys(root, {{"row", Kind::list}}, origin, "the plan");
   std::vector<ValidationRow> rows;
   const toml::array* arr = root["row"].as_array();
   if (!arr) throw InputError(fmt::format("{}: no [[row]] tables", origin));
   for (const auto& node : *arr) {
     if (!node.is_table()) throw InputError(fmt::format("{}:{}: row: must be a [[row]] table", origin, node.source().begin.line));
     const auto& t = *node.as_table();
-    reject_unknown_keys(t, {"case", "scenario", "source", "seeds", "also", "checks"}, origin, "a [[row]]");
+    check_keys(t,
+               {{"case", Kind::text}, {"scenario", Kind::text}, {"source", Kind::text}, {"seeds", Kind::whole_number},
+                {"also", Kind::list}, {"checks", Kind::list}},
+               origin, "a [[row]]");
     const auto where = [&](const toml::node& n) { return fmt::format("{}:{}", origin, n.source().begin.line); };
     ValidationRow r;
     r.case_name = t["case"].value_or(std::string());
@@ -71,12 +110,21 @@ std::vector<ValidationRow> parse_validation_plan(std::string_view text, const st
     for (const auto& cn : *checks) {
       if (!cn.is_table()) throw InputError(fmt::format("{}: checks: each check must be an inline table {{ key = ... }}", where(cn)));
       const auto& c = *cn.as_table();
-      reject_unknown_keys(c, {"key", "scenario", "per_width", "relative_to", "mean", "sd", "n_sd", "value", "range", "rel_tol"},
-                          origin, "a check");
+      check_keys(c,
+                 {{"key", Kind::text}, {"scenario", Kind::text}, {"per_width", Kind::flag}, {"relative_to", Kind::text},
+                  {"mean", Kind::number}, {"sd", Kind::number}, {"n_sd", Kind::number}, {"value", Kind::number},
+                  {"range", Kind::list}, {"rel_tol", Kind::number}},
+                 origin, "a check");
       ValidationCheck k;
       std::string key = c["key"].value_or(std::string());
+      if (key.empty()) throw InputError(fmt::format("{}: a check needs key (a summary.json key, e.g. F_late_N)", where(cn)));
       if (const auto b = key.find('['); b != std::string::npos) {
-        k.index = std::stoul(key.substr(b + 1));
+        const std::string digits = key.substr(b + 1, key.size() - b - 2);
+        if (key.back() != ']' || digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
+          throw InputError(fmt::format("{}: key = \"{}\": allowed: a summary key, or a list key with an index like F_late_cell_N[0]",
+                                       where(cn), key));
+        }
+        k.index = std::stoul(digits);
         key = key.substr(0, b);
       }
       k.key = key;

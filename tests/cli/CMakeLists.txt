@@ -115,6 +115,8 @@ rampart_cli_test(validation-flume-a-3-seeds 0 "flume-a \\(3 seeds\\): pass.*wrot
 set_tests_properties(cli:validation-flume-a-3-seeds PROPERTIES FIXTURES_REQUIRED flume_a_runs)
 rampart_cli_test(validate-plan-unknown-key 2 "validation-plan-typo.toml:6: sdev: unknown key in a check; allowed: key, scenario"
   ARGS validate --plan ${CMAKE_CURRENT_SOURCE_DIR}/validation-plan-typo.toml --list)
+rampart_cli_test(validate-plan-bad-seeds 2 "validation-plan-bad-seeds.toml:4: seeds = .three.: must be a whole number"
+  ARGS validate --plan ${CMAKE_CURRENT_SOURCE_DIR}/validation-plan-bad-seeds.toml --list)
 rampart_cli_test(validate-plan-missing 2 "no-such-plan.toml: cannot read this validation plan" ARGS validate --plan no-such-plan.toml --list)
 rampart_cli_test(validate-unknown-row 2 "--rows flume-b: no row 'flume-b'; allowed: flume-a, flume-a-peer-packing" ARGS validate --rows flume-b)
 rampart_cli_test(hand-check-report-bad-extension 2 "^rampart: error: --report r.txt: allowed: a path ending in .pdf" ABSENT r.txt

@@ -77,8 +77,17 @@ TEST_CASE("validation rows: each tolerance passes inside and misses outside, wit
 TEST_CASE("the embedded validation plan names its scenarios, and a bad plan is an error") {
   const auto plan = data::load_validation_plan();
   CHECK(plan.front().case_name == "flume-a");
-  CHECK(plan.front().seeds == 10);  // the CI row: ten seeds (docs/validation-notes.md)
+  CHECK(plan.front().seeds == 10);  // the full row: ten seeds (docs/validation-notes.md)
   CHECK_THROWS_AS(data::parse_validation_plan("[[row]]\ncase = \"x\"\n", "p.toml"), InputError);
   CHECK_THROWS_WITH_AS(data::parse_validation_plan("[[row]]\ncase = \"x\"\nscenario = \"y\"\nchecks = [ { key = \"F\" } ]\n", "p.toml"),
                        doctest::Contains("needs mean and sd, value, or range"), InputError);
+  const std::string row = "[[row]]\ncase = \"x\"\nscenario = \"y\"\n";
+  CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "checks = [ { key = \"F[a]\", value = 1.0, rel_tol = 0.1 } ]\n", "p.toml"),
+                       doctest::Contains("p.toml:4: key = \"F[a]\": allowed: a summary key, or a list key with an index"), InputError);
+  CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "checks = [ { value = 1.0 } ]\n", "p.toml"),
+                       doctest::Contains("p.toml:4: a check needs key"), InputError);
+  CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "checks = [ { key = \"F\", value = \"1\" } ]\n", "p.toml"),
+                       doctest::Contains("p.toml:4: value = '1': must be a number"), InputError);
+  CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "seed = 3\nchecks = []\n", "p.toml"),
+                       doctest::Contains("p.toml:4: seed: unknown key in a [[row]]; allowed: case, scenario, source, seeds"), InputError);
 }
