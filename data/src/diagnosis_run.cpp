@@ -1002,9 +1002,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // Each side of the interval, unless it is open to the bound, widened by sd in quadrature.
   // A spread of rounding size (1e-16 where every refit lands on one value run) is no spread.
   const double negligible_sd = 1e-9 * (best.hi - best.lo);
+  double added_variance = 0.0;  // of the terms widen() has added
   const auto widen = [&](double sd) {
     if (sel.lo > best.lo) sel.lo = std::max(best.lo, sel.value - std::hypot(sel.value - sel.lo, sd));
     if (sel.hi < best.hi) sel.hi = std::min(best.hi, sel.value + std::hypot(sel.hi - sel.value, sd));
+    added_variance += sd * sd;
   };
   if (!best.discrete && pts.size() >= 2) {
     std::vector<double> theta;
@@ -1122,6 +1124,51 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                       "gives values from {:.4g} to {:.4g} (s.d. {:.3g} {}), added in quadrature to the interval",
                                       theta.size(), spread.min, spread.max, spread.sd, best.unit));
     }
+  }
+  // The band's scatter was measured at the scenario's own value; where the fit lands the chaos can
+  // be larger (the tiny test flume with rolling resistance fitted at 0.25–0.37: t_arrival
+  // scattered 3–5 times, the late force 2.3–2.8 times the ensemble's), and a χ² weighted by the
+  // smaller scatter is too sharp, its interval too narrow. With three or more verification seeds
+  // at the fitted value, each feature's and each instant's scatter is the larger of the two; the
+  // Δχ² interval is taken again with it, and the terms above are added to it as before. Only here:
+  // the other steps keep the ensemble's scatter.
+  if (!best.discrete && after_features.size() >= 3 && pts.size() >= 2) {
+    const auto sd_f_ensemble = sd_f;
+    const auto var_t_ensemble = var_t;
+    const auto st_fit = design::feature_stats(after_features);
+    std::vector<std::string> larger;
+    for (std::size_t i = 0; i < out.before.size(); ++i) {
+      const auto it = std::find(st_fit.names.begin(), st_fit.names.end(), out.before[i].name);
+      if (it == st_fit.names.end()) continue;
+      const double sd_at_fit = st_fit.sd[static_cast<std::size_t>(it - st_fit.names.begin())];
+      if (std::isfinite(sd_at_fit) && sd_at_fit > sd_f[i]) {
+        if (sd_at_fit > 1.5 * sd_f[i]) larger.push_back(fmt::format("{} ×{:.2g}", out.before[i].name, sd_f[i] > 0.0 ? sd_at_fit / sd_f[i] : 0.0));
+        sd_f[i] = sd_at_fit;
+      }
+    }
+    const auto mean_at_fit = design::mean_series(after_totals);
+    double var_before = 0.0, var_after = 0.0;
+    for (std::size_t t = 0; t < n && t < mean_at_fit.size(); ++t) {
+      double v = 0.0;
+      for (const auto& tot : after_totals) v += (tot[t] - mean_at_fit[t]) * (tot[t] - mean_at_fit[t]);
+      v /= static_cast<double>(after_totals.size() - 1);
+      var_before += var_t[t];
+      var_t[t] = std::max(var_t[t], v);
+      var_after += var_t[t];
+    }
+    if (var_after > 1.5 * 1.5 * var_before) larger.push_back(fmt::format("the force history ×{:.2g}", std::sqrt(var_after / var_before)));
+    const auto again = design::misfit_minimum(surrogate(), nu, best.lo, best.hi);
+    const double extra = std::sqrt(added_variance);
+    const double lo = again.lo > best.lo ? std::max(best.lo, sel.value - std::hypot(std::max(0.0, again.value - again.lo), extra)) : best.lo;
+    const double hi = again.hi < best.hi ? std::min(best.hi, sel.value + std::hypot(std::max(0.0, again.hi - again.value), extra)) : best.hi;
+    if (lo < sel.lo || hi > sel.hi) {
+      out.notes.push_back(fmt::format("the seeds scatter more at the fitted value than at the scenario's ({} the ensemble's, s.d.; "
+                                      "{} verification seeds): with that scatter the interval is {:.4g}–{:.4g} instead of {:.4g}–{:.4g}",
+                                      larger.empty() ? std::string("by less than ×1.5 each") : fmt::format("{}", fmt::join(larger, ", ")),
+                                      after_features.size(), std::min(lo, sel.lo), std::max(hi, sel.hi), sel.lo, sel.hi));
+      sel.lo = std::min(lo, sel.lo), sel.hi = std::max(hi, sel.hi);
+    }
+    sd_f = sd_f_ensemble, var_t = var_t_ensemble;
   }
   out.selected = sel;
   if (after_features.size() >= 2) {

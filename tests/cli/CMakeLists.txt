@@ -177,8 +177,11 @@ set(tiny_rolling ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-rolling.toml)
 rampart_cli_test(diagnose-make-recording 0 "tiny-rolling: done \\(seed 77" ARGS simulate ${tiny_rolling} --seed 77 --out diag-rec-rolling --threads 1 --quiet)
 rampart_cli_test(diagnose-make-control 0 "tiny: done \\(seed 78" ARGS simulate ${tiny} --seed 78 --out diag-rec-control --threads 1 --quiet)
 set_tests_properties(cli:diagnose-make-recording cli:diagnose-make-control PROPERTIES FIXTURES_SETUP diag_recordings)
+# Rolling resistance makes the tiny flume's seeds scatter more than the ensemble at 0: the
+# interval is taken again with the verification seeds' scatter.
 rampart_cli_test(diagnose-concealed-rolling 0 "rank +mechanism.*1 +rolling_resistance +rolling_friction = .*verdict: explained.*wrote diag-rolling/diagnosis.json"
-  PRESENT diag-rolling/diagnosis.json ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-rolling --threads 2 --quiet --run-cache diag-cache)
+  PRESENT diag-rolling/diagnosis.json PRESENT_REGEX "the seeds scatter more at the fitted value than at the scenario's"
+  ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-rolling --threads 2 --quiet --run-cache diag-cache)
 # The control shares the run cache: its ensemble is the concealed case's (same scenario, seeds 1–5).
 rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)
