@@ -1282,8 +1282,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       out.improvement ? fmt::format("{:.0f} %", 100.0 * *out.improvement) : std::string("none"),
       out.improvement_significant ? " (significant)" : " (not significant)", o.z_threshold,
       out.unexplained_features.empty() ? std::string("none") : fmt::format("{}", fmt::join(out.unexplained_features, ", ")));
-  // Rivals: other candidates whose confirmation run, at their screening estimate, came within
-  // Δχ² 9 (3σ) of the best one's: the recording does not tell them from the one fitted.
+  // Rivals: other candidates whose best confirmation or refinement run came within Δχ² 9 (3σ) of
+  // the best one's: the recording does not tell them from the one fitted.
   std::vector<std::string> rivals;
   {
     double best_confirmed = std::numeric_limits<double>::infinity();
@@ -1297,9 +1297,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
   }
   if (out.improvement_significant && !rivals.empty()) {
-    out.summary += fmt::format(" Caution: at their own estimates {} explain the recording about as well as {} did at its estimate "
-                               "(confirmed χ² within 9 of the best); this recording does not tell them apart.",
-                               fmt::join(rivals, ", "), best.name);
+    out.summary += fmt::format(" Caution: {} {} the recording about as well as {} (the best confirmed runs within Δχ² 9 of each "
+                               "other); this recording does not tell them apart.",
+                               fmt::join(rivals, ", "), rivals.size() == 1 ? "explains" : "explain", best.name);
     out.notes.push_back(fmt::format("rivals within Δχ² 9 of the best confirmed run: {}", fmt::join(rivals, ", ")));
   }
   // A mismatch in the features alone (a probe's velocity, the deposit) leaves the force history
