@@ -1142,7 +1142,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (it == st_fit.names.end()) continue;
       const double sd_at_fit = st_fit.sd[static_cast<std::size_t>(it - st_fit.names.begin())];
       if (std::isfinite(sd_at_fit) && sd_at_fit > sd_f[i]) {
-        if (sd_at_fit > 1.5 * sd_f[i]) larger.push_back(fmt::format("{} ×{:.2g}", out.before[i].name, sd_f[i] > 0.0 ? sd_at_fit / sd_f[i] : 0.0));
+        if (sd_f[i] <= 0.0) larger.push_back(fmt::format("{} (none in the ensemble)", out.before[i].name));
+        else if (sd_at_fit > 1.5 * sd_f[i]) larger.push_back(fmt::format("{} ×{:.2g}", out.before[i].name, sd_at_fit / sd_f[i]));
         sd_f[i] = sd_at_fit;
       }
     }
@@ -1156,7 +1157,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       var_t[t] = std::max(var_t[t], v);
       var_after += var_t[t];
     }
-    if (var_after > 1.5 * 1.5 * var_before) larger.push_back(fmt::format("the force history ×{:.2g}", std::sqrt(var_after / var_before)));
+    if (var_before > 0.0 && var_after > 1.5 * 1.5 * var_before) larger.push_back(fmt::format("the force history ×{:.2g}", std::sqrt(var_after / var_before)));
     const auto again = design::misfit_minimum(surrogate(), nu, best.lo, best.hi);
     const double extra = std::sqrt(added_variance);
     const double lo = again.lo > best.lo ? std::max(best.lo, sel.value - std::hypot(std::max(0.0, again.value - again.lo), extra)) : best.lo;
