@@ -21,6 +21,7 @@ add_library(rampart_engine
   src/contact/rolling_epsd2.cpp
   src/contact/cohesion_sjkr.cpp
   src/body/air_drag.cpp
+  src/body/viscous_drag.cpp
   src/body/local_damping.cpp
   src/neighbors.cpp
   src/contacts.cpp

@@ -25,6 +25,7 @@ const LawRegistry& LawRegistry::builtin() {
     r.add(laws::rolling_epsd2());
     r.add(laws::cohesion_sjkr());
     r.add(laws::body_air_drag());
+    r.add(laws::body_viscous_drag());
     r.add(laws::body_local_damping());
     return r;
   }();

@@ -141,6 +141,22 @@ TEST_CASE("a sphere falling in still air reaches the terminal speed of the drag 
   CHECK(-sim.particles().vz[0] == doctest::Approx(lo).epsilon(1e-3));
 }
 
+TEST_CASE("viscous drag: a falling sphere follows v(t) = v_t·(1 − e^(−t/τ)), v_t = m g/γ, τ = m/γ, as LIGGGHTS fix viscous") {
+  auto spec = single_sphere({0, 0, 1000.0}, {0, 0, 0}, {0, 0, -9.81}, hertz_laws(0.5, 0.0), 1e-5);
+  spec.walls.clear();
+  const double gamma = 2.0 * sphere_mass();  // τ = 0.5 s
+  spec.body_forces = {{"viscous_drag", {{"gamma", gamma}}}};
+  auto sim = Simulation::create(spec);
+  sim.advance_to(0.5);
+  const double tau = sphere_mass() / gamma, v_t = sphere_mass() * 9.81 / gamma;
+  CHECK(-sim.particles().vz[0] == doctest::Approx(v_t * (1.0 - std::exp(-0.5 / tau))).epsilon(1e-4));
+  CHECK(sim.particles().vx[0] == 0.0);
+  spec.body_forces = {{"viscous_drag", {}}};  // gamma is required
+  CHECK_THROWS_AS(Simulation::create(spec), InputError);
+  spec.body_forces = {{"viscous_drag", {{"gamma", -1.0}}}};
+  CHECK_THROWS_AS(Simulation::create(spec), InputError);
+}
+
 TEST_CASE("local damping reduces free-fall acceleration to (1 - alpha) g") {
   auto spec = single_sphere({0, 0, 1.0}, {0, 0, -0.1}, {0, 0, -9.81}, hertz_laws(0.5, 0.0), 1e-4);
   spec.walls.clear();

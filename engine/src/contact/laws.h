@@ -19,6 +19,7 @@ LawEntry rolling_epsd2();
 LawEntry cohesion_sjkr();
 
 BodyForceEntry body_air_drag();
+BodyForceEntry body_viscous_drag();
 BodyForceEntry body_local_damping();
 
 // β = ln e / √(ln²e + π²), the damping ratio of a linear oscillator that rebounds with e.

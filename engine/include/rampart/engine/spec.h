@@ -84,7 +84,7 @@ struct SimulationSpec {
   std::vector<ClumpPlacement> clumps;
   ContactModelSpec particle_laws;   // particle–particle
   std::vector<WallSpec> walls;
-  std::vector<LawChoice> body_forces;  // by name: air_drag, local_damping
+  std::vector<LawChoice> body_forces;  // by name: air_drag, viscous_drag, local_damping
   double time_step_s = 0.0;         // 0: chosen from the stiffest contact (time_step_safety)
   double time_step_safety = 0.15;   // fraction of the Rayleigh time; also ≤ contact time / 30
   double impact_speed_mps = 3.0;    // for the Hertz contact time in the time-step policy
