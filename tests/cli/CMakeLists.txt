@@ -113,9 +113,9 @@ rampart_cli_test(validation-flume-a-3-seeds 0 "flume-a \\(3 seeds\\): pass.*wrot
   ARGS validate --plan ${CMAKE_CURRENT_SOURCE_DIR}/validation-flume-a-3-seeds.toml --rows flume-a --runs validation-runs
        --results validation-results --doc validation.md)
 set_tests_properties(cli:validation-flume-a-3-seeds PROPERTIES FIXTURES_REQUIRED flume_a_runs)
-rampart_cli_test(validate-plan-unknown-key 2 "validation-plan-typo.toml:6: sdev: unknown key in a check; allowed: key, scenario"
+rampart_cli_test(validate-plan-unknown-key 2 "validation-plan-typo.toml:6: row.checks.sdev: unknown key; allowed in .row.checks.: key, mean"
   ARGS validate --plan ${CMAKE_CURRENT_SOURCE_DIR}/validation-plan-typo.toml --list)
-rampart_cli_test(validate-plan-bad-seeds 2 "validation-plan-bad-seeds.toml:4: seeds = .three.: must be a whole number"
+rampart_cli_test(validate-plan-bad-seeds 2 "validation-plan-bad-seeds.toml:4: row.seeds: must be a number, not the string .three."
   ARGS validate --plan ${CMAKE_CURRENT_SOURCE_DIR}/validation-plan-bad-seeds.toml --list)
 rampart_cli_test(validate-plan-missing 2 "no-such-plan.toml: cannot read this validation plan" ARGS validate --plan no-such-plan.toml --list)
 rampart_cli_test(validate-unknown-row 2 "--rows flume-b: no row 'flume-b'; allowed: flume-a, flume-a-peer-packing" ARGS validate --rows flume-b)

@@ -83,11 +83,11 @@ TEST_CASE("the embedded validation plan names its scenarios, and a bad plan is a
                        doctest::Contains("needs mean and sd, value, or range"), InputError);
   const std::string row = "[[row]]\ncase = \"x\"\nscenario = \"y\"\n";
   CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "checks = [ { key = \"F[a]\", value = 1.0, rel_tol = 0.1 } ]\n", "p.toml"),
-                       doctest::Contains("p.toml:4: key = \"F[a]\": allowed: a summary key, or a list key with an index"), InputError);
+                       doctest::Contains("p.toml:4: row.checks.key \"F[a]\": allowed: a summary key, or a list key with an index"), InputError);
   CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "checks = [ { value = 1.0 } ]\n", "p.toml"),
-                       doctest::Contains("p.toml:4: a check needs key"), InputError);
+                       doctest::Contains("p.toml:4: [row.checks]: a check needs key"), InputError);
   CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "checks = [ { key = \"F\", value = \"1\" } ]\n", "p.toml"),
-                       doctest::Contains("p.toml:4: value = '1': must be a number"), InputError);
-  CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "seed = 3\nchecks = []\n", "p.toml"),
-                       doctest::Contains("p.toml:4: seed: unknown key in a [[row]]; allowed: case, scenario, source, seeds"), InputError);
+                       doctest::Contains("p.toml:4: row.checks.value: must be a number, not the string \"1\""), InputError);
+  CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "seed = 3\nchecks = [ { key = \"F\", value = 1.0, rel_tol = 0.1 } ]\n", "p.toml"),
+                       doctest::Contains("p.toml:4: row.seed: unknown key; allowed in [row]: also, case, checks, scenario, seeds, source"), InputError);
 }
