@@ -18,8 +18,8 @@ foreach(c peer-control peer-01 peer-02)
 endforeach()
 
 # The whole flume-a validation row (data/validation.toml): ten seeds, then `rampart validate
-# --rows flume-a`, every quantity within 2 sigma of the LIGGGHTS ensemble. About 17 minutes on
-# 2 cores, so here; the default suite runs its three-seed version (tests/cli/CMakeLists.txt).
+# --rows flume-a`, every quantity within 2 sigma of the LIGGGHTS ensemble. About 7 minutes on
+# 2 cores (427 s), so here; the default suite runs its three-seed version (tests/cli/CMakeLists.txt).
 set(expect ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
 foreach(seed 1 2 3 4 5 6 7 8 9 10)
   add_test(NAME long:validation-flume-a-seed-${seed}
