@@ -535,11 +535,17 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     std::vector<std::vector<design::Feature>> features;
     std::vector<std::vector<double>> totals;
   };
-  std::vector<double> var_t(n, 0.0);
-  for (std::size_t t = 0; t < n; ++t) {
-    for (const auto& tot : ens.totals) var_t[t] += (tot[t] - out.before_mean_N[t]) * (tot[t] - out.before_mean_N[t]);
-    var_t[t] /= static_cast<double>(ens.totals.size() - 1);
-  }
+  // The seeds' scatter of the force history at each instant, about their mean (n samples, or
+  // fewer where the mean is shorter).
+  const auto instant_variance = [n](const std::vector<std::vector<double>>& totals, const std::vector<double>& mean) {
+    std::vector<double> v(std::min(n, mean.size()), 0.0);
+    for (std::size_t t = 0; t < v.size(); ++t) {
+      for (const auto& tot : totals) v[t] += (tot[t] - mean[t]) * (tot[t] - mean[t]);
+      v[t] /= static_cast<double>(totals.size() - 1);
+    }
+    return v;
+  };
+  std::vector<double> var_t = instant_variance(ens.totals, out.before_mean_N);
   // The residual windows of the force history: sample t is in window w when
   // w·window_s < t_s ≤ (w+1)·window_s (the first sample, at 0, in none).
   std::vector<int> window_of(n, -1);
@@ -549,12 +555,16 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (out.t_s[t] > from && out.t_s[t] <= from + o.window_s) window_of[t] = static_cast<int>(windows);
     }
   }
-  // The ensemble's seed scatter of each compared feature (0 where the ensemble has none).
-  std::vector<double> sd_f(out.before.size(), 0.0);
-  for (std::size_t i = 0; i < out.before.size(); ++i) {
-    const auto it = std::find(stats.names.begin(), stats.names.end(), out.before[i].name);
-    if (it != stats.names.end()) sd_f[i] = stats.sd[static_cast<std::size_t>(it - stats.names.begin())];
-  }
+  // The seed scatter of each compared feature in a set of runs' stats (0 where they have none).
+  const auto sd_of_compared = [&](const design::FeatureStats& st) {
+    std::vector<double> sd(out.before.size(), 0.0);
+    for (std::size_t i = 0; i < out.before.size(); ++i) {
+      const auto it = std::find(st.names.begin(), st.names.end(), out.before[i].name);
+      if (it != st.names.end()) sd[i] = st.sd[static_cast<std::size_t>(it - st.names.begin())];
+    }
+    return sd;
+  };
+  std::vector<double> sd_f = sd_of_compared(stats);  // the ensemble's
   // `means` the features' means over k seeds, `series` the mean force history; `left_out` a
   // feature's index, or means.size() for the force history, that does not count (the jackknife
   // of the fit), or none.
@@ -1133,32 +1143,29 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // Δχ² interval is taken again with it, and the terms above are added to it as before. Only here:
   // the other steps keep the ensemble's scatter.
   if (!best.discrete && after_features.size() >= 3 && pts.size() >= 2) {
-    const auto sd_f_ensemble = sd_f;
-    const auto var_t_ensemble = var_t;
-    const auto st_fit = design::feature_stats(after_features);
+    auto sd_wider = sd_of_compared(design::feature_stats(after_features));
     std::vector<std::string> larger;
-    for (std::size_t i = 0; i < out.before.size(); ++i) {
-      const auto it = std::find(st_fit.names.begin(), st_fit.names.end(), out.before[i].name);
-      if (it == st_fit.names.end()) continue;
-      const double sd_at_fit = st_fit.sd[static_cast<std::size_t>(it - st_fit.names.begin())];
-      if (std::isfinite(sd_at_fit) && sd_at_fit > sd_f[i]) {
-        if (sd_f[i] <= 0.0) larger.push_back(fmt::format("{} (none in the ensemble)", out.before[i].name));
-        else if (sd_at_fit > 1.5 * sd_f[i]) larger.push_back(fmt::format("{} ×{:.2g}", out.before[i].name, sd_at_fit / sd_f[i]));
-        sd_f[i] = sd_at_fit;
+    for (std::size_t i = 0; i < sd_wider.size(); ++i) {
+      if (!std::isfinite(sd_wider[i]) || sd_wider[i] <= sd_f[i]) {
+        sd_wider[i] = sd_f[i];
+        continue;
       }
+      if (sd_f[i] <= 0.0) larger.push_back(fmt::format("{} (none in the ensemble)", out.before[i].name));
+      else if (sd_wider[i] > 1.5 * sd_f[i]) larger.push_back(fmt::format("{} ×{:.2g}", out.before[i].name, sd_wider[i] / sd_f[i]));
     }
-    const auto mean_at_fit = design::mean_series(after_totals);
+    auto var_wider = var_t;
+    const auto var_at_fit = instant_variance(after_totals, design::mean_series(after_totals));
     double var_before = 0.0, var_after = 0.0;
-    for (std::size_t t = 0; t < n && t < mean_at_fit.size(); ++t) {
-      double v = 0.0;
-      for (const auto& tot : after_totals) v += (tot[t] - mean_at_fit[t]) * (tot[t] - mean_at_fit[t]);
-      v /= static_cast<double>(after_totals.size() - 1);
+    for (std::size_t t = 0; t < var_at_fit.size(); ++t) {
       var_before += var_t[t];
-      var_t[t] = std::max(var_t[t], v);
-      var_after += var_t[t];
+      var_wider[t] = std::max(var_t[t], var_at_fit[t]);
+      var_after += var_wider[t];
     }
     if (var_before > 0.0 && var_after > 1.5 * 1.5 * var_before) larger.push_back(fmt::format("the force history ×{:.2g}", std::sqrt(var_after / var_before)));
+    // The χ² reads sd_f and var_t: the wider ones stand in for this one surrogate.
+    std::swap(sd_f, sd_wider), std::swap(var_t, var_wider);
     const auto again = design::misfit_minimum(surrogate(), nu, best.lo, best.hi);
+    std::swap(sd_f, sd_wider), std::swap(var_t, var_wider);
     const double extra = std::sqrt(added_variance);
     const double lo = again.lo > best.lo ? std::max(best.lo, sel.value - std::hypot(std::max(0.0, again.value - again.lo), extra)) : best.lo;
     const double hi = again.hi < best.hi ? std::min(best.hi, sel.value + std::hypot(std::max(0.0, again.hi - again.value), extra)) : best.hi;
@@ -1169,7 +1176,6 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                       after_features.size(), std::min(lo, sel.lo), std::max(hi, sel.hi), sel.lo, sel.hi));
       sel.lo = std::min(lo, sel.lo), sel.hi = std::max(hi, sel.hi);
     }
-    sd_f = sd_f_ensemble, var_t = var_t_ensemble;
   }
   out.selected = sel;
   if (after_features.size() >= 2) {
