@@ -1,8 +1,7 @@
 #include "cmd_report.h"
 
-#include <fstream>
-
 #include <fmt/format.h>
+#include <rampart/data/atomic_file.h>
 #include <rampart/data/checks.h>
 #include <rampart/data/csv_table.h>
 #include <rampart/design/froude.h>
@@ -95,11 +94,11 @@ void write_report_and_say(const nlohmann::json& result, const std::filesystem::p
 }
 
 int run_report(const ReportOptions& o) {
-  std::ifstream in(o.result);
-  if (!in) throw IoError(fmt::format("RESULT {}: cannot read the file", o.result));
+  const auto text = data::read_file_if_readable(o.result);
+  if (!text) throw IoError(fmt::format("RESULT {}: cannot read the file", o.result));
   nlohmann::json j;
   try {
-    in >> j;
+    j = nlohmann::json::parse(*text);
   } catch (const std::exception& e) {
     throw InputError(fmt::format("RESULT {}: not JSON: {}", o.result, e.what()));
   }

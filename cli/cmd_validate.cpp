@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
 #include <map>
 
 #include <fmt/format.h>
@@ -69,11 +68,9 @@ int run_validate(const ValidateOptions& o) {
     const data::Scenario sc = data::load_scenario(name);
     const std::string checksum = reports::fnv1a64_hex(sc.text);
     const auto dir = std::filesystem::path(o.runs) / name / fmt::format("seed-{}", seed);
-    std::ifstream in(dir / "summary.json");
-    if (in) {
-      nlohmann::json j;
+    if (const auto text = data::read_file_if_readable(dir / "summary.json")) {
       try {
-        in >> j;
+        const auto j = nlohmann::json::parse(*text);
         if (!j.value("partial", true) && !j.contains("overrides") && j["scenario"].value("checksum_fnv1a64", "") == checksum &&
             j.value("seed", 0) == seed) {
           std::fprintf(stderr, "validate: reusing %s\n", dir.string().c_str());

@@ -1,6 +1,7 @@
 #include <rampart/data/atomic_file.h>
 
 #include <fstream>
+#include <sstream>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -34,6 +35,25 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     std::filesystem::remove(tmp, ignored);
     throw IoError(fmt::format("{}: cannot move the finished file into place: {}", path.string(), ec.message()));
   }
+}
+
+std::optional<std::string> read_file_if_readable(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return std::move(buffer).str();
+}
+
+std::string read_file(const std::filesystem::path& path, std::string_view what_it_is) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw IoError(fmt::format("{}: is a directory, not {}", path.string(), what_it_is));
+  }
+  auto text = read_file_if_readable(path);
+  if (!text) throw IoError(fmt::format("{}: cannot read {}", path.string(), what_it_is));
+  return std::move(*text);
 }
 
 }  // namespace rampart::data

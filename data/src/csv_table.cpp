@@ -2,10 +2,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
+#include <rampart/data/atomic_file.h>
 #include <rampart/engine/error.h>
 
 namespace rampart::data {
@@ -66,11 +65,7 @@ CsvTable CsvTable::parse(std::string_view text, std::string source) {
 }
 
 CsvTable CsvTable::read(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(fmt::format("{}: cannot open for reading", path.string()));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path.string());
+  return parse(read_file(path, "this CSV table"), path.string());
 }
 
 std::optional<std::size_t> CsvTable::find_column(std::string_view name) const {

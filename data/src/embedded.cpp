@@ -1,10 +1,9 @@
 #include <rampart/data/embedded.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
+#include <rampart/data/atomic_file.h>
 #include <rampart/engine/error.h>
 
 namespace rampart::data {
@@ -33,14 +32,12 @@ InputText read_embedded_or_file(std::string_view name_or_path, std::string_view 
   const std::string embedded_path = fmt::format("{}/{}{}", folder, name_or_path, extension);
   if (auto content = find_embedded(embedded_path)) return {std::string(*content), "embedded:" + embedded_path, {}};
   const std::filesystem::path path(name_or_path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  auto text = read_file_if_readable(path);
+  if (!text) {
     throw InputError(fmt::format("{} {}: neither an embedded {} ({}) nor a readable file", what, name_or_path, kind_of_thing,
                                  fmt::join(embedded_names(folder, extension), ", ")));
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return {buffer.str(), path.string(), path.parent_path()};
+  return {std::move(*text), path.string(), path.parent_path()};
 }
 
 }  // namespace rampart::data

@@ -1,10 +1,10 @@
 #include <rampart/data/liggghts_dump.h>
 
 #include <charconv>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
+#include <rampart/data/atomic_file.h>
 #include <rampart/engine/error.h>
 
 namespace rampart::data {
@@ -75,11 +75,7 @@ ParticleDump parse_liggghts_dump(std::string_view text, const std::string& sourc
 }
 
 ParticleDump read_liggghts_dump(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(fmt::format("{}: cannot open for reading", path.string()));
-  std::ostringstream b;
-  b << in.rdbuf();
-  return parse_liggghts_dump(b.str(), path.string());
+  return parse_liggghts_dump(read_file(path, "this LIGGGHTS dump"), path.string());
 }
 
 }  // namespace rampart::data

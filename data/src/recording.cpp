@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include <fmt/format.h>
+#include <rampart/data/atomic_file.h>
 #include <rampart/data/csv_table.h>
 #include <rampart/design/similitude.h>
 #include <rampart/engine/error.h>
@@ -115,11 +115,10 @@ Recording read_recording(const RecordingFiles& files, int expected_cells, double
     rec.record.probes.push_back(std::move(pr));
   }
   if (files.observed_json) {
-    std::ifstream in(*files.observed_json);
-    if (!in) throw IoError(fmt::format("{}: cannot read the file", files.observed_json->string()));
+    const auto text = read_file(*files.observed_json, "the observed deposit (a JSON object)");
     nlohmann::json j;
     try {
-      in >> j;
+      j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
       throw InputError(fmt::format("{}: not JSON: {}", files.observed_json->string(), e.what()));
     }

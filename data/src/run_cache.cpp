@@ -1,9 +1,7 @@
 #include <rampart/data/run_cache.h>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -67,11 +65,11 @@ std::string RunCache::build_tag() {
 
 std::optional<design::RunRecord> RunCache::load(const std::string& key) const {
   const auto path = dir_ / (fnv1a64_hex(key) + ".json");
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
+  const auto text = read_file_if_readable(path);
+  if (!text) return std::nullopt;
   json j;
   try {
-    j = json::parse(in);
+    j = json::parse(*text);
   } catch (const json::exception&) {
     return std::nullopt;  // written by an interrupted run of an older build: run again
   }

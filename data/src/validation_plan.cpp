@@ -1,9 +1,7 @@
 #include <rampart/data/validation_plan.h>
 
-#include <fstream>
-#include <sstream>
-
 #include <fmt/format.h>
+#include <rampart/data/atomic_file.h>
 #include <rampart/data/embedded.h>
 #include <rampart/engine/error.h>
 #include <toml++/toml.h>
@@ -103,11 +101,9 @@ std::vector<ValidationRow> load_validation_plan() {
 }
 
 std::vector<ValidationRow> load_validation_plan(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot read this validation plan (a TOML file of [[row]] tables)", file.string()));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_validation_plan(text.str(), file.string());
+  const auto text = read_file_if_readable(file);
+  if (!text) throw InputError(fmt::format("{}: cannot read this validation plan (a TOML file of [[row]] tables)", file.string()));
+  return parse_validation_plan(*text, file.string());
 }
 
 }  // namespace rampart::data

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
-#include <fstream>
-#include <sstream>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -968,10 +966,7 @@ std::vector<std::filesystem::path> write_report(const std::filesystem::path& pdf
   written.push_back(main_csv);
   for (const auto& [name, text] : r.csv_files) {
     if (name == "force" && !r.force_csv_source.empty()) {
-      std::ifstream in(r.force_csv_source, std::ios::binary);
-      std::ostringstream b;
-      b << in.rdbuf();
-      data::write_file_atomically(beside(name), b.str());
+      data::write_file_atomically(beside(name), data::read_file(r.force_csv_source, "the run's force history"));
     } else {
       data::write_file_atomically(beside(name), text);
     }

@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <ctime>
-#include <fstream>
 
 #include <fmt/format.h>
+#include <rampart/data/atomic_file.h>
 #include <rampart/engine/error.h>
 #include <rampart/reports/text_table.h>
 
@@ -140,15 +140,15 @@ std::string validation_markdown(const std::vector<data::ValidationRow>& plan, co
   std::string runs_md = "\n## Runs\n\n| case | source of the target | seeds | run time (wall, all runs) | date | version |\n|---|---|---|---|---|---|\n";
   for (const auto& row : plan) {
     const auto file = results_dir / (row.case_name + ".json");
-    std::ifstream in(file);
-    if (!in) {
+    const auto text = data::read_file_if_readable(file);
+    if (!text) {
       md += fmt::format("| {} | {} | | | not run yet | | — |\n", row.case_name, row.checks.empty() ? "" : row.checks[0].label());
       runs_md += fmt::format("| {} | {} | {} | not run yet | | |\n", row.case_name, row.source, row.seeds);
       continue;
     }
     json r;
     try {
-      in >> r;
+      r = json::parse(*text);
     } catch (const std::exception& e) {
       throw InputError(fmt::format("{}: not a validation result: {}", file.string(), e.what()));
     }

@@ -245,6 +245,8 @@ set_tests_properties(cli:diagnose-interval-recording-draw PROPERTIES DEPENDS cli
 rampart_cli_test(diagnose-quick 0 "0 runs \\([0-9]+ reused\\).*1 +rolling_resistance .*verdict: explained" PRESENT diag-quick/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-quick --quick --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-quick PROPERTIES FIXTURES_REQUIRED diag_recordings DEPENDS cli:diagnose-concealed-rolling)
+rampart_cli_test(diagnose-observed-missing 3 "no-such-observed.json: cannot read the observed deposit"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --observed no-such-observed.json)
 rampart_cli_test(diagnose-observed-bad-key 2 "observed-bad-key.json: retained_kg: unknown key; allowed: deposit_height_m, retained_mass_kg, deposit_height_sd_m, retained_mass_sd_kg"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --observed ${PROJECT_SOURCE_DIR}/tests/cli/observed-bad-key.json)
 # A stated measurement s.d. joins the feature's noise: a deposit of 0.02 m against the runs'
