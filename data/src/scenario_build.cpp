@@ -208,6 +208,17 @@ engine::SimulationSpec build_simulation_spec(const Scenario& s, std::uint64_t se
         n = std::max<std::size_t>(n, 1);
       }
       spec.radii = engine::sample_radii(s.size, n, seed);
+      if (s.mass_kg && s.size.kind != engine::SizeDistribution::Kind::monodisperse) {
+        // A laboratory weighs its release: n drawn diameters weigh the mass only on average (the
+        // sum of n random d³; 0.05 % s.d. for 8000 grains of ±2.5 %), and that chance would move the
+        // retained mass, a feature whose seeds otherwise agree to the grain (a LIGGGHTS recording
+        // that lost six grains over the barrier was "explained" by a 2.5 % spread of sizes that
+        // only weighed less). All diameters are scaled by the cube root of the ratio instead.
+        double v = 0.0;
+        for (double r : spec.radii) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+        const double scale = std::cbrt(*s.mass_kg / (s.material.density_kg_per_m3 * v));
+        for (double& r : spec.radii) r *= scale;
+      }
       const auto local = engine::insert_random(lo, hi, spec.radii, seed);
       for (const auto& p : local) spec.positions.push_back(place(p));
       for (double r : spec.radii) r_max = std::max(r_max, r);

@@ -244,3 +244,21 @@ TEST_CASE("jiang-towhata: Wu et al.'s clump 4 at the grain density, and sums ove
   CHECK(s.barrier.cell_of_engine_cell(6) == 5);
   CHECK(s.barrier.cell_of_engine_cell(4) == 4);
 }
+
+TEST_CASE("a release given by mass weighs exactly that mass, also when its diameters are drawn from a range") {
+  // 300 grains of the tiny scenario's size range weigh about 0.0437 kg; ask for 0.05 kg.
+  auto s = data::parse_scenario(edited("count = 300", "mass_kg = 0.05"), "s.toml");
+  REQUIRE(s.size.kind == engine::SizeDistribution::Kind::uniform);
+  for (std::uint64_t seed : {1, 2, 3}) {
+    CAPTURE(seed);
+    const auto spec = data::build_simulation_spec(s, seed, 1);
+    double m = 0.0;
+    for (double r : spec.radii) m += s.material.density_kg_per_m3 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    CHECK(m == doctest::Approx(0.05).epsilon(1e-12));
+    // The scale is small: the grains stay within a hair of the stated range.
+    for (double r : spec.radii) {
+      CHECK(2.0 * r >= s.size.d_min_m * (1.0 - 0.01));
+      CHECK(2.0 * r <= s.size.d_max_m * (1.0 + 0.01));
+    }
+  }
+}
