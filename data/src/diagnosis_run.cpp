@@ -760,40 +760,16 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     });
   };
   const double nu = std::max(1.0, static_cast<double>(out.before.size()) + out.t_s.back() / o.window_s - 1.0);
-  // The next value to run: the surrogate's minimum, or a step outward while the misfit falls.
+  // The next value to run (design::next_search_value). Why it brackets: peer-01's runs at 0, 0.25
+  // and 0.257 left the response between 0 and 0.25 to a straight line, and the fit stopped at
+  // 0.254; a LIGGGHTS recording with basal friction 0.25 (0.4 in the scenario) had a run at 0.2
+  // whose retained mass fell 84σ (grains overtopping the barrier, none at 0.25), and the surrogate's
+  // minimum crept from 0.385 to 0.367 to 0.352 (χ² 351 against 470), the fit's two steps spent.
   const auto next_value_of = [&](std::size_t m) -> std::optional<double> {
     const Mechanism& mech = lib[m];
-    const double tol = 0.01 * (mech.hi - mech.lo);
-    const auto mm = design::misfit_minimum(surrogate_of(m), nu, mech.lo, mech.hi);
     std::vector<double> xs;
     for (const auto& p : points[m]) xs.push_back(p.p);
-    std::sort(xs.begin(), xs.end());
-    double x = mm.value;
-    const double tenth = 0.1 * (mech.hi - mech.lo);
-    if (mm.at_end && xs.size() >= 2) {
-      // The misfit falls towards an end of what has been run: step outward by the last spacing,
-      // and by at least a tenth of the range (two values close together give no direction).
-      const double end = mm.at_low_end ? xs.front() : xs.back(), inner = mm.at_low_end ? xs[1] : xs[xs.size() - 2];
-      const double step = std::max(std::abs(end - inner), tenth);
-      x = std::clamp(end + (mm.at_low_end ? -step : step), mech.lo, mech.hi);
-    } else if (std::any_of(xs.begin(), xs.end(), [&](double p) { return std::abs(p - x) < tol; })) {
-      // The minimum is at a value already run (or between values run close together): its
-      // neighbours must be within a tenth of the range before the surrogate is trusted there, so
-      // the wider side is probed a tenth away (peer-01: runs at 0, 0.25 and 0.257 left the
-      // response between 0 and 0.25 to a straight line, and the fit stopped at 0.254).
-      double below = mech.lo, above = mech.hi;
-      for (double p : xs) {
-        if (p < x - tol) below = std::max(below, p);
-        if (p > x + tol) above = std::min(above, p);
-      }
-      const double gap_below = x - below, gap_above = above - x;
-      if (std::max(gap_below, gap_above) <= tenth + tol) return std::nullopt;
-      x = std::clamp(gap_above >= gap_below ? x + tenth : x - tenth, mech.lo, mech.hi);
-    }
-    for (double p : xs) {
-      if (std::abs(p - x) < tol) return std::nullopt;
-    }
-    return x;
+    return design::next_search_value(std::move(xs), design::misfit_minimum(surrogate_of(m), nu, mech.lo, mech.hi), mech.lo, mech.hi);
   };
 
   // 2b. Confirmation: a signature is linear and measured at one value, so two mechanisms can

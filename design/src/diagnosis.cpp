@@ -435,6 +435,57 @@ MisfitMinimum misfit_minimum(const std::vector<MisfitSample>& g, double nu, doub
   return r;
 }
 
+std::optional<double> next_search_value(std::vector<double> xs, const MisfitMinimum& mm, double bound_lo, double bound_hi) {
+  const double range = bound_hi - bound_lo;
+  const double tol = 0.01 * range, tenth = 0.1 * range;
+  constexpr double golden = 0.381966;  // (3 − √5)/2
+  std::sort(xs.begin(), xs.end());
+  double x = mm.value;
+  if (mm.at_end && xs.size() >= 2) {
+    // The misfit falls towards an end of what has been run: step outward by the last spacing,
+    // and by at least a tenth of the range (two values close together give no direction).
+    const double end = mm.at_low_end ? xs.front() : xs.back(), inner = mm.at_low_end ? xs[1] : xs[xs.size() - 2];
+    const double step = std::max(std::abs(end - inner), tenth);
+    x = std::clamp(end + (mm.at_low_end ? -step : step), bound_lo, bound_hi);
+  } else {
+    double below = bound_lo, above = bound_hi;
+    bool at_run = false, run_below = false, run_above = false;
+    for (double p : xs) {
+      if (std::abs(p - x) < tol) at_run = true;
+      if (p <= x - tol) below = std::max(below, p), run_below = true;
+      if (p >= x + tol) above = std::min(above, p), run_above = true;
+    }
+    // How far the straight lines of the surrogate are trusted on each side of the minimum.
+    const double trust_below = std::max(tol, std::min(tenth, 2.0 * (x - mm.lo)));
+    const double trust_above = std::max(tol, std::min(tenth, 2.0 * (mm.hi - x)));
+    const double gap_below = x - below, gap_above = above - x;
+    if (at_run) {
+      // Beyond the last run there is no surrogate: a run is needed there only when the interval
+      // is open to the bound on that side, and it goes a tenth of the range out.
+      const double edge = 1e-12 * range;
+      const bool open_below = run_below ? gap_below > trust_below + tol : (mm.lo <= bound_lo + edge && gap_below > tol);
+      const bool open_above = run_above ? gap_above > trust_above + tol : (mm.hi >= bound_hi - edge && gap_above > tol);
+      if (!open_below && !open_above) return std::nullopt;
+      const bool up = open_above && (!open_below || gap_above >= gap_below);
+      const double step = up ? (run_above ? golden * gap_above : std::min(tenth, gap_above))
+                             : (run_below ? golden * gap_below : std::min(tenth, gap_below));
+      x = up ? x + step : x - step;
+    } else {
+      // Between two runs: trusted when the gap is narrow on the minimum's near side.
+      const double gap = above - below;
+      const bool near_above = gap_above < gap_below;
+      const double trust = near_above ? trust_above : trust_below;
+      if (run_below && run_above && gap > trust + tol && std::min(gap_above, gap_below) < golden * gap) {
+        x = near_above ? above - golden * gap : below + golden * gap;
+      }
+    }
+  }
+  for (double p : xs) {
+    if (std::abs(p - x) < tol) return std::nullopt;
+  }
+  return x;
+}
+
 double screening_chi2_sd(double chi2) { return 2.0 * std::sqrt(2.0 * std::max(0.0, chi2)); }
 
 bool screening_out_of_reach(double chi2, double chi2_best) {

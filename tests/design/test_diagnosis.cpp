@@ -255,3 +255,34 @@ TEST_CASE("a costly candidate is left unconfirmed only when its screening is out
   CHECK_FALSE(design::screening_out_of_reach(88.0, 0.0));
   CHECK(design::screening_out_of_reach(90.0, 0.0));
 }
+
+TEST_CASE("the search brackets a minimum the surrogate's straight lines would creep towards") {
+  // A LIGGGHTS recording with basal friction 0.25 (0.4 in the scenario): the run at 0.2 lost
+  // retained mass (a threshold), and the surrogate's minimum sat just below the best run.
+  design::MisfitMinimum mm;
+  mm.value = 0.367, mm.lo = 0.360, mm.hi = 0.372;
+  const auto golden = design::next_search_value({0.6, 0.2, 0.385, 0.4}, mm, 0.0, 1.5);
+  REQUIRE(golden.has_value());
+  CHECK(*golden == doctest::Approx(0.385 - 0.381966 * 0.185).epsilon(1e-6));
+  // A minimum well inside its gap is the surrogate's to run.
+  mm.value = 0.30, mm.lo = 0.28, mm.hi = 0.32;
+  CHECK(design::next_search_value({0.2, 0.385}, mm, 0.0, 1.5).value() == doctest::Approx(0.30));
+  // A minimum near a run but with a narrow gap there (within twice the interval's half-width).
+  mm.value = 0.365, mm.lo = 0.34, mm.hi = 0.39;
+  CHECK(design::next_search_value({0.2, 0.34, 0.385}, mm, 0.0, 1.5).value() == doctest::Approx(0.365));
+  // At a value run with runs close on both sides: pinned down.
+  mm.value = 0.32, mm.lo = 0.30, mm.hi = 0.34;
+  CHECK_FALSE(design::next_search_value({0.30, 0.32, 0.34}, mm, 0.0, 1.5).has_value());
+  // At a value run with a wide gap below: the golden-section step into it.
+  mm.value = 0.32, mm.lo = 0.31, mm.hi = 0.33;
+  CHECK(design::next_search_value({0.0, 0.32, 0.335}, mm, 0.0, 1.5).value() == doctest::Approx(0.32 - 0.381966 * 0.32).epsilon(1e-6));
+  // Beyond the last run only an interval open to the bound asks for a run: a tenth out.
+  mm.value = 0.254, mm.lo = 0.25, mm.hi = 0.6;
+  CHECK(design::next_search_value({0.25, 0.257}, mm, 0.0, 0.6).value() == doctest::Approx(0.314));
+  mm.hi = 0.258;
+  CHECK_FALSE(design::next_search_value({0.25, 0.257}, mm, 0.0, 0.6).has_value());
+  // The misfit still falls at the last run: outward by the last spacing, at least a tenth.
+  mm = {};
+  mm.value = 0.25, mm.at_end = true;
+  CHECK(design::next_search_value({0.0, 0.25}, mm, 0.0, 1.5).value() == doctest::Approx(0.5));
+}

@@ -153,6 +153,18 @@ struct MisfitMinimum {
 };
 MisfitMinimum misfit_minimum(const std::vector<MisfitSample>& samples, double nu, double bound_lo, double bound_hi);
 
+// The next value a search of one parameter should run, given the values run so far and the
+// surrogate's minimum over them; nothing when the minimum is pinned down (or is a value run).
+// The surrogate is taken linear between runs, which a response that bends between them (a
+// threshold) defeats: between a run and the minimum it is trusted only over a tenth of the
+// bounds' range and twice the Δχ² half-width on that side. A minimum inside an untrusted gap
+// that lies closer to a run than the golden-section step (0.382 of the gap) is replaced by that
+// step, so the search brackets the minimum instead of creeping towards it; a minimum at a value
+// run probes the wider untrusted gap beside it the same way; one at the end of the values run
+// steps outward by the last spacing (at least a tenth of the range).
+std::optional<double> next_search_value(std::vector<double> values_run, const MisfitMinimum& minimum, double bound_lo,
+                                        double bound_hi);
+
 // Whether a candidate's screening χ² is beyond reach of another's: more than 9 above it even
 // 3 s.d. down. A χ² predicted from one paired seed scatters by about 2·√(2χ²) (the sampling
 // s.d. of a non-central χ², per term 4·z²·q, with the seed's noise q taken as 2 in σ² units);
