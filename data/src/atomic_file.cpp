@@ -38,6 +38,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 }
 
 std::optional<std::string> read_file_if_readable(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return std::nullopt;  // opens on Linux, reads as empty
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   std::ostringstream buffer;

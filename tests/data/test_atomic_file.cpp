@@ -32,6 +32,7 @@ TEST_CASE("reading a whole file: bytes as written, a clear error naming the file
   CHECK(data::read_file(dir / "in.csv") == bytes);
   CHECK(data::read_file_if_readable(dir / "in.csv").value() == bytes);
   CHECK_FALSE(data::read_file_if_readable(dir / "none.csv").has_value());
+  CHECK_FALSE(data::read_file_if_readable(dir).has_value());
   CHECK_THROWS_WITH_AS(data::read_file(dir / "none.csv", "the recording"), doctest::Contains("none.csv: cannot read the recording"),
                        IoError);
   CHECK_THROWS_WITH_AS(data::read_file(dir, "the recording"), doctest::Contains("is a directory, not the recording"), IoError);
