@@ -72,7 +72,7 @@ rampart_cli_test(calibrate-innsbruck 0 "\"X\": \\{.*\"n_tests\": 1,.*\"value\": 
   ARGS calibrate --tests ${PROJECT_SOURCE_DIR}/data/reference/innsbruck-tests.csv --json)
 rampart_cli_test(bad-calibration-cell 2 "tests-bad.csv:3:.*rho_kg_per_m3 -1: must be a finite number > 0"
   ARGS calibrate --tests ${CMAKE_CURRENT_SOURCE_DIR}/tests-bad.csv)
-rampart_cli_test(bad-calibration-missing-file 3 "no-such.csv: cannot open" ARGS calibrate --tests no-such.csv)
+rampart_cli_test(bad-calibration-missing-file 3 "no-such.csv: cannot read this CSV table" ARGS calibrate --tests no-such.csv)
 
 # Segmented wall (Wu et al. 2016): synthetic loads whose answer is computed by hand in
 # tests/design/test_segmented_wall.cpp: F = 310, M = 30.5, M/F = 0.09839.
