@@ -960,6 +960,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   const auto fit_samples = surrogate();
   const auto fit = design::misfit_minimum(fit_samples, nu, best.lo, best.hi);
   sel.value = fit.value, sel.lo = fit.lo, sel.hi = fit.hi;
+  if (best.discrete) {
+    // Spheres or clumps: the surrogate's grid between the two (0.9375 = 60/64) is no value of its
+    // own; it would be verified afresh, five seeds at 5.5 runs each, as if it were.
+    sel.value = sel.lo = sel.hi = cand.confirmed_value.value_or(cand.parameter_estimate);
+  }
   {
     // What the values' own seed noise added to the Δχ² interval (tiny flume, side-wall friction
     // 1.0: one- and two-seed values at 0.35–0.5 with χ² 20–23, each ±5, closed an interval at
