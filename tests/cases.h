@@ -1,9 +1,8 @@
 #pragma once
 // Inputs several test files use.
-#include <fstream>
-#include <sstream>
 #include <string>
 
+#include <rampart/data/atomic_file.h>
 #include <rampart/design/hand_check.h>
 
 namespace rampart::tests {
@@ -24,10 +23,7 @@ inline design::HandCheckInput innsbruck_hand_check_input() {
 
 // The text of tests/data/scenarios/tiny.toml: 300 spheres, a run of seconds.
 inline std::string tiny_scenario_text() {
-  std::ifstream in(std::string(RAMPART_SOURCE_DIR) + "/tests/data/scenarios/tiny.toml");
-  std::ostringstream b;
-  b << in.rdbuf();
-  return b.str();
+  return data::read_file(std::string(RAMPART_SOURCE_DIR) + "/tests/data/scenarios/tiny.toml", "the tiny test scenario");
 }
 
 }  // namespace rampart::tests
