@@ -862,40 +862,64 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       double best_confirmed = std::numeric_limits<double>::infinity();
       for (const auto r : chosen) best_confirmed = std::min(best_confirmed, out.candidates[r].confirmed_chi2.value_or(best_confirmed));
       const double removed_best = out.chi2_nominal - best_confirmed;
-      std::vector<std::size_t> race;  // ranks
+      // The contenders, discrete and costly ones included: a clump run at its one value competes
+      // with a continuous candidate one step into its search. Only the continuous, cheap ones run.
+      std::vector<std::size_t> contenders, race;  // ranks
       for (const auto r : chosen) {
         const auto& c = out.candidates[r];
-        if (!c.confirmed_chi2 || lib[order[r]].discrete || costly(r)) continue;
-        if (out.chi2_nominal - *c.confirmed_chi2 >= std::max(9.0, 0.5 * removed_best)) race.push_back(r);
+        if (!c.confirmed_chi2 || out.chi2_nominal - *c.confirmed_chi2 < std::max(9.0, 0.5 * removed_best)) continue;
+        contenders.push_back(r);
+        if (!lib[order[r]].discrete && !costly(r)) race.push_back(r);
       }
-      if (race.size() >= 2) {
+      // Each candidate is scored by the best of its runs with signature_seeds + 1 seeds or more.
+      const auto score_runs = [&](std::size_t r) {
+        auto& c = out.candidates[r];
+        for (const auto& p : points[order[r]]) {
+          if (static_cast<int>(p.features.size()) <= o.signature_seeds || same_value(p.p, c.nominal)) continue;
+          const double chi2 = chi2_at(p);
+          if (chi2 < *c.confirmed_chi2) {
+            c.confirmed_chi2 = chi2, c.confirmed_value = p.p;
+            c.confirmed_seeds = static_cast<int>(p.features.size());
+          }
+        }
+      };
+      if (contenders.size() >= 2 && !race.empty()) {
         run.phase = "refine";
-        for (int step = 0; step < o.refine_steps; ++step) {
+        std::vector<double> was_value, was_chi2;
+        std::vector<int> steps(race.size(), 0);
+        for (const auto r : race) was_value.push_back(*out.candidates[r].confirmed_value), was_chi2.push_back(*out.candidates[r].confirmed_chi2);
+        // `refine_steps` steps for every one in the race; then more, up to `refine_more_steps`,
+        // only for one its surrogate says could still overtake the leader. The LIGGGHTS recording
+        // with rolling resistance cdt 0.15: the one step went golden-section to 0.1215 (the
+        // surrogate's 0.157 lay in an untrusted gap), and the clumps' single run led — the
+        // surrogate had rolling resistance at a third of the clumps' χ².
+        for (int step = 0; step < o.refine_steps + o.refine_more_steps; ++step) {
+          double leader = std::numeric_limits<double>::infinity();
+          for (const auto r : contenders) leader = std::min(leader, *out.candidates[r].confirmed_chi2);
           std::vector<Request> rq;
-          for (const auto r : race) {
-            if (const auto x = next_value_of(order[r])) rq.push_back({order[r], *x, o.signature_seeds + 1});
+          for (std::size_t k = 0; k < race.size(); ++k) {
+            const auto r = race[k];
+            if (step >= o.refine_steps) {
+              const double own = *out.candidates[r].confirmed_chi2;
+              if (own <= leader) continue;
+              const auto mm = design::misfit_minimum(surrogate_of(order[r]), nu, lib[order[r]].lo, lib[order[r]].hi);
+              if (!(mm.chi2 < leader)) continue;
+            }
+            if (const auto x = next_value_of(order[r])) rq.push_back({order[r], *x, o.signature_seeds + 1}), ++steps[k];
           }
           if (rq.empty()) break;
           ensure(rq);
+          for (const auto r : race) score_runs(r);
         }
         std::vector<std::string> moved;
-        for (const auto r : race) {
-          auto& c = out.candidates[r];
-          const double was_value = *c.confirmed_value, was_chi2 = *c.confirmed_chi2;
-          for (const auto& p : points[order[r]]) {
-            if (static_cast<int>(p.features.size()) <= o.signature_seeds || same_value(p.p, c.nominal)) continue;
-            const double chi2 = chi2_at(p);
-            if (chi2 < *c.confirmed_chi2) {
-              c.confirmed_chi2 = chi2, c.confirmed_value = p.p;
-              c.confirmed_seeds = static_cast<int>(p.features.size());
-            }
-          }
-          moved.push_back(fmt::format("{} χ² {:.4g} at {:.4g} → {:.4g} at {:.4g}", c.mechanism, was_chi2, was_value, *c.confirmed_chi2,
-                                      *c.confirmed_value));
+        for (std::size_t k = 0; k < race.size(); ++k) {
+          const auto& c = out.candidates[race[k]];
+          moved.push_back(fmt::format("{} χ² {:.4g} at {:.4g} → {:.4g} at {:.4g} ({} {})", c.mechanism, was_chi2[k], was_value[k],
+                                      *c.confirmed_chi2, *c.confirmed_value, steps[k], steps[k] == 1 ? "step" : "steps"));
         }
-        out.notes.push_back(fmt::format("refinement: {} candidates each remove at least half the best's misfit; one step of the fit's "
-                                        "search each before ranking: {}",
-                                        race.size(), fmt::join(moved, "; ")));
+        out.notes.push_back(fmt::format("refinement: {} confirmed candidates each remove at least half the best's misfit; the fit's "
+                                        "search before ranking (more steps while the surrogate puts one below the leader): {}",
+                                        contenders.size(), fmt::join(moved, "; ")));
       }
     }
     rank_by([](const CandidateResult& c) {

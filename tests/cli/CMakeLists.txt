@@ -217,7 +217,7 @@ rampart_cli_test(diagnose-make-pair-recording 0 "tiny-rolling-basal: done \\(see
 # Three confirmed candidates each remove at least half the best's misfit here, so each takes a
 # step of the fit's search before the ranking (the refinement).
 rampart_cli_test(diagnose-pair 0 "1 +rolling_resistance .*pair: [a-z_]+ friction = [0-9.]+ with rolling_resistance kept.*verdict: explained"
-  PRESENT diag-pair/diagnosis.json PRESENT_REGEX "refinement: [2-9] candidates each remove at least half" ARGS diagnose ${tiny} diag-rec-pair/force.csv --probe diag-rec-pair/probe-upstream.csv --out diag-pair
+  PRESENT diag-pair/diagnosis.json PRESENT_REGEX "refinement: [2-9] confirmed candidates each remove at least half" ARGS diagnose ${tiny} diag-rec-pair/force.csv --probe diag-rec-pair/probe-upstream.csv --out diag-pair
   --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-pair PROPERTIES DEPENDS "cli:diagnose-make-pair-recording;cli:diagnose-concealed-rolling")
 rampart_cli_test(diagnose-bad-run-cache 3 "--run-cache .*recording-ok.csv/cache: cannot create the folder.*allowed: a folder that can be created"
