@@ -12,7 +12,11 @@ then writes what a lab hands over, as the peer recordings are (SCENARIO.md §6):
 
   python3 bench/liggghts_recording.py OUT_DIR NAME [--particle-friction MU] [--basal-friction MU]
       [--sidewall-friction MU] [--restitution E] [--cohesion K_J_per_m3] [--rolling-epsd2 MU_R]
-      [--rolling-cdt MU_R] [--packing N] [--noise-seed N] [--np RANKS]
+      [--rolling-cdt MU_R] [--size-spread W] [--packing N] [--noise-seed N] [--np RANKS]
+
+--size-spread W inserts five equally numerous diameters d·(1 + W·k/2), k = -2..2 (LIGGGHTS-PUBLIC
+3.8 templates take one constant radius each), by count as the deck does: the count and the mean
+diameter are kept, the mass rises by the mean of (1 + W·k/2)^3.
 
 --packing N draws another packing (the insertion seeds of the deck, shifted to the N-th primes
 after them); the deck's own is N = 0. Needs the Debian package `liggghts` (installed if missing,
@@ -109,6 +113,19 @@ def edit_deck(text, a):
     text = re.sub(r"^pair_style gran model hertz tangential history$",
                   "pair_style gran model hertz tangential history" + pair_models, text, flags=re.M)
     text = re.sub(r"(wall/gran model hertz tangential history)", r"\1" + wall_models, text)
+    if a.size_spread is not None:
+        line = re.search(r"^fix pts1 all particletemplate/sphere (\d+) atom_type 1 density constant (\S+) radius constant (\S+)$",
+                         text, flags=re.M)
+        r0, seed0 = float(line.group(3)), int(line.group(1))
+        templates = []
+        for i, k in enumerate((-2, -1, 0, 1, 2)):
+            templates.append(f"fix pts{i + 1} all particletemplate/sphere {next_prime(seed0, 100 * i)} atom_type 1 "
+                             f"density constant {line.group(2)} radius constant {r0 * (1.0 + a.size_spread * k / 2.0):.10g}")
+        text = text.replace(line.group(0), "\n".join(templates), 1)
+        text = re.sub(r"^(fix pdd1 all particledistribution/discrete/numberbased \d+) 1 pts1 1.0$",
+                      lambda m: m.group(1) + " 5 " + " ".join(f"pts{i + 1} 0.2" for i in range(5)), text, count=1, flags=re.M)
+        effect["size_spread"] = a.size_spread
+        effect["diameters_m"] = [2 * r0 * (1.0 + a.size_spread * k / 2.0) for k in (-2, -1, 0, 1, 2)]
     if a.packing:
         for seed in re.findall(r"\b(15485863|32452843|49979687)\b", text):
             text = text.replace(seed, str(next_prime(int(seed), a.packing)), 1)
@@ -146,7 +163,7 @@ def main():
     p.add_argument("out_dir")
     p.add_argument("name")
     for flag in ("particle-friction", "basal-friction", "sidewall-friction", "restitution", "cohesion",
-                 "rolling-epsd2", "rolling-cdt"):
+                 "rolling-epsd2", "rolling-cdt", "size-spread"):
         p.add_argument("--" + flag, type=float)
     p.add_argument("--packing", type=int, default=0)
     p.add_argument("--noise-seed", type=int, default=1)
