@@ -790,8 +790,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       for (const auto& p : points[order[r]]) {
         if (std::abs(p.p - x) < 0.01 * (mech.hi - mech.lo)) x = p.p;
       }
+      // Particle shape screened at less than half the clumps' effect rounds to spheres: that is
+      // the scenario as it is, already run, and no candidate (the LIGGGHTS side-wall recording).
+      if (same_value(x, mech.nominal)) return false;
       chosen.push_back(r);
       chosen_value.push_back(x);
+      return true;
     };
     for (std::size_t r = 0; r < out.candidates.size() && chosen.size() < static_cast<std::size_t>(o.confirm_candidates); ++r) {
       if (out.candidates[r].delta_chi2 >= 9.0) choose(r);
@@ -806,8 +810,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       std::vector<std::string> tied;
       for (std::size_t r = chosen.back() + 1; r < out.candidates.size() && static_cast<int>(tied.size()) < o.confirm_tied; ++r) {
         const auto& c = out.candidates[r];
-        if (c.delta_chi2 < 9.0 || c.delta_chi2 < best_screen - 9.0 || costly(r)) continue;
-        choose(r);
+        if (c.delta_chi2 < 9.0 || c.delta_chi2 < best_screen - 9.0 || costly(r) || !choose(r)) continue;
         tied.push_back(fmt::format("{} (Δχ² {:.4g})", c.mechanism, c.delta_chi2));
       }
       if (!tied.empty()) {
