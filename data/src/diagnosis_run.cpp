@@ -894,8 +894,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         // `refine_steps` steps for every one in the race; then more, up to `refine_more_steps`,
         // only for one its surrogate says could still overtake the leader. The LIGGGHTS recording
         // with rolling resistance cdt 0.15: the one step went golden-section to 0.1215 (the
-        // surrogate's 0.157 lay in an untrusted gap), and the clumps' single run led — the
-        // surrogate had rolling resistance at a third of the clumps' χ².
+        // surrogate's 0.157 lay in an untrusted gap), and the clumps' single run (χ² 127) led
+        // while the surrogate put rolling resistance below it; a second step reached χ² 55.
         for (int step = 0; step < o.refine_steps + o.refine_more_steps; ++step) {
           double leader = std::numeric_limits<double>::infinity();
           for (const auto r : contenders) leader = std::min(leader, *out.candidates[r].confirmed_chi2);
