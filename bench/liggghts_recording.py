@@ -169,6 +169,8 @@ def main():
     p.add_argument("--noise-seed", type=int, default=1)
     p.add_argument("--np", type=int, default=1)
     a = p.parse_args()
+    if a.size_spread is not None and not 0.0 <= a.size_spread < 1.0:
+        p.error(f"--size-spread {a.size_spread}: the smallest diameter d·(1 - W) must stay positive; allowed 0 <= W < 1")
     if shutil.which("liggghts") is None:
         sudo = [] if os.geteuid() == 0 else ["sudo"]
         subprocess.run(sudo + ["apt-get", "install", "-y", "-qq", "liggghts"], check=True,
