@@ -117,15 +117,14 @@ def edit_deck(text, a):
         line = re.search(r"^fix pts1 all particletemplate/sphere (\d+) atom_type 1 density constant (\S+) radius constant (\S+)$",
                          text, flags=re.M)
         r0, seed0 = float(line.group(3)), int(line.group(1))
-        templates = []
-        for i, k in enumerate((-2, -1, 0, 1, 2)):
-            templates.append(f"fix pts{i + 1} all particletemplate/sphere {next_prime(seed0, 100 * i)} atom_type 1 "
-                             f"density constant {line.group(2)} radius constant {r0 * (1.0 + a.size_spread * k / 2.0):.10g}")
+        radii = [r0 * (1.0 + a.size_spread * k / 2.0) for k in (-2, -1, 0, 1, 2)]
+        templates = [f"fix pts{i + 1} all particletemplate/sphere {next_prime(seed0, 100 * i)} atom_type 1 "
+                     f"density constant {line.group(2)} radius constant {r:.10g}" for i, r in enumerate(radii)]
         text = text.replace(line.group(0), "\n".join(templates), 1)
         text = re.sub(r"^(fix pdd1 all particledistribution/discrete/numberbased \d+) 1 pts1 1.0$",
                       lambda m: m.group(1) + " 5 " + " ".join(f"pts{i + 1} 0.2" for i in range(5)), text, count=1, flags=re.M)
         effect["size_spread"] = a.size_spread
-        effect["diameters_m"] = [2 * r0 * (1.0 + a.size_spread * k / 2.0) for k in (-2, -1, 0, 1, 2)]
+        effect["diameters_m"] = [2 * r for r in radii]
     if a.packing:
         for seed in re.findall(r"\b(15485863|32452843|49979687)\b", text):
             text = text.replace(seed, str(next_prime(int(seed), a.packing)), 1)

@@ -991,8 +991,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     // Spheres or clumps: the surrogate's grid between the two (0.9375 = 60/64) is no value of its
     // own; it would be verified afresh, five seeds at 5.5 runs each, as if it were.
     sel.value = sel.lo = sel.hi = cand.confirmed_value.value_or(cand.parameter_estimate);
-  }
-  if (!best.discrete) {
+  } else {
     // What the values' own seed noise added to the Δχ² interval (tiny flume, side-wall friction
     // 1.0: one- and two-seed values at 0.35–0.5 with χ² 20–23, each ±5, closed an interval at
     // 0.47 that the recording could not close).
@@ -1006,11 +1005,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                       fit.chi2, fit.chi2_sd,
                                       fit.lo, fit.hi, bare.lo, bare.hi));
     }
-  }
-  if (fit.at_end && !best.discrete) {
-    out.notes.push_back(fmt::format("the misfit still falls towards the last value run ({:.4g}): the fitted value is that value, its "
-                                    "interval open to the bound",
-                                    sel.value));
+    if (fit.at_end) {
+      out.notes.push_back(fmt::format("the misfit still falls towards the last value run ({:.4g}): the fitted value is that value, its "
+                                      "interval open to the bound",
+                                      sel.value));
+    }
   }
   // The Δχ² interval measures the noise only. How far the value rests on single features is
   // measured by fitting again with each feature (and the force history as one) left out: the
