@@ -565,6 +565,16 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     return sd;
   };
   std::vector<double> sd_f = sd_of_compared(stats);  // the ensemble's
+  // Features the scenario as given leaves without seed scatter — the retained mass, when every
+  // grain stays behind the barrier in every run — would be weighed at their resolution floor
+  // everywhere. Where a mechanism makes them scatter (random grain sizes: a LIGGGHTS recording of
+  // five sizes 3.5–6.5 mm, fitted by uniform sizes of w ≈ 0.4 whose 8000 draws scatter the mass by
+  // 1.3 %, was pinned by the mass's noisy means and missed the mass-equivalent 0.367 by 0.015), the
+  // value's own scatter stands in for the ensemble's (own_scatter below).
+  std::vector<char> scatter_free(out.before.size(), 0);
+  for (std::size_t i = 0; i < out.before.size(); ++i) {
+    scatter_free[i] = !(sd_f[i] > design::resolution_floor(out.before[i].predicted));
+  }
   // `means` the features' means over k seeds, `series` the mean force history; `left_out` a
   // feature's index, or means.size() for the force history, that does not count (the jackknife
   // of the fit), or none.
@@ -574,9 +584,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // means: a term r²/v whose mean carries a share q = (s²/k)/v of v scatters by
   // 4·(r²/v − q)·q + 2q² (the window's noise taken as one offset, as the bootstrap below does:
   // the larger bound). The fit's interval uses it (design::misfit_minimum).
+  // `own_sd` (per compared feature, NaN where unknown; may be empty): the evaluated value's own
+  // seed scatter, used for the scatter-free features.
   const auto chi2_against = [&](const std::vector<double>& target_features, const std::vector<double>& target_N,
-                                const std::vector<double>& means, const std::vector<double>& series, double k, std::size_t left_out,
-                                double* variance = nullptr) {
+                                const std::vector<double>& means, const std::vector<double>& series, double k,
+                                const std::vector<double>& own_sd, std::size_t left_out, double* variance = nullptr) {
     double s = 0.0, var = 0.0;
     const auto add = [&](double term, double q) {
       s += term;
@@ -584,7 +596,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     };
     for (std::size_t i = 0; i < means.size(); ++i) {
       if (i == left_out || !std::isfinite(out.before[i].z) || !std::isfinite(means[i]) || !std::isfinite(target_features[i])) continue;
-      const double sd = sd_f[i];
+      double sd = sd_f[i];
+      if (scatter_free[i] && i < own_sd.size() && std::isfinite(own_sd[i])) sd = std::max(sd, own_sd[i]);
       const double floor = design::resolution_floor(means[i]);
       const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
       add((target_features[i] - means[i]) * (target_features[i] - means[i]) / v, sd * sd / k / v);
@@ -607,17 +620,16 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   };
   std::vector<double> rec_values;
   for (const auto& f : rec_features) rec_values.push_back(f.value);
-  const auto chi2_without = [&](const std::vector<double>& means, const std::vector<double>& series, double k, std::size_t left_out,
-                                double* variance = nullptr) {
-    return chi2_against(rec_values, out.recording_N, means, series, k, left_out, variance);
+  const auto chi2_without = [&](const design::Evaluation& e, std::size_t left_out, double* variance = nullptr) {
+    return chi2_against(rec_values, out.recording_N, e.feature_means, e.series, e.seeds, e.feature_sd, left_out, variance);
   };
-  const auto chi2_of_means = [&](const std::vector<double>& means, const std::vector<double>& series, double k) {
-    return chi2_without(means, series, k, none_left_out);
+  const auto chi2_of_means = [&](const design::Evaluation& e) { return design::MisfitValue{chi2_without(e, none_left_out)}; };
+  // A point's χ² with `own_sd` its scatter (own_scatter, or its seeds' for a point of its own).
+  const auto chi2_at = [&](const Point& p, std::vector<double> own_sd) {
+    return chi2_without({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size()), std::move(own_sd)},
+                        none_left_out);
   };
-  const auto chi2_at = [&](const Point& p) {
-    return chi2_of_means(column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size()));
-  };
-  out.chi2_nominal = chi2_at(Point{0.0, ens.features, ens.totals});
+  out.chi2_nominal = chi2_at(Point{0.0, ens.features, ens.totals}, {});
 
   // Every run made, per library entry and value, seeds counted up from first_seed: a request for
   // more seeds at a value runs only the missing ones, and all requests of a stage run as one batch.
@@ -661,6 +673,32 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (same_value(p.p, x)) return p;
     }
     throw std::logic_error("diagnosis: no runs at the requested value");
+  };
+  // The seeds' scatter of each compared feature in a set of runs (NaN with fewer than two).
+  const auto seed_scatter = [&](const std::vector<std::vector<design::Feature>>& features) {
+    if (features.size() < 2) return std::vector<double>(out.before.size(), nan);
+    return sd_of_compared(design::feature_stats(features));
+  };
+  // A scatter-free feature's scatter at value x of mechanism m: s.d. = b·|x − nominal|, b pooled
+  // over the values run with two seeds or more, b² = Σ(n−1)s² / Σ(n−1)(x−x₀)² (none at the
+  // scenario's value, by definition; random sizes scatter the mass in proportion to their spread).
+  // NaN where nothing is known; the other features NaN (they keep the ensemble's).
+  const auto own_scatter = [&](std::size_t m, double x) {
+    std::vector<double> num(out.before.size(), 0.0), den(out.before.size(), 0.0);
+    for (const auto& p : points[m]) {
+      const double dx = p.p - lib[m].nominal;
+      if (p.features.size() < 2 || same_value(p.p, lib[m].nominal)) continue;
+      const auto s = seed_scatter(p.features);
+      const double dof = static_cast<double>(p.features.size() - 1);
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        if (std::isfinite(s[i])) num[i] += dof * s[i] * s[i], den[i] += dof * dx * dx;
+      }
+    }
+    std::vector<double> sd(out.before.size(), nan);
+    for (std::size_t i = 0; i < sd.size(); ++i) {
+      if (scatter_free[i] && den[i] > 0.0) sd[i] = std::sqrt(num[i] / den[i]) * std::abs(x - lib[m].nominal);
+    }
+    return sd;
   };
 
   // 2. Signatures: each mechanism at its probe value (both sides of the scenario's value for a
@@ -747,15 +785,15 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     std::vector<design::Evaluation> ev;
     for (const auto& p : points[m]) {
       if (!p.features.empty()) {
-        ev.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size())});
+        ev.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size()), own_scatter(m, p.p)});
       }
     }
     return ev;
   };
   const auto surrogate_of = [&](std::size_t m, std::size_t left_out = none_left_out) {
-    return design::interpolated_misfit(evaluations_of(m), [&](const std::vector<double>& means, const std::vector<double>& ser, double k) {
+    return design::interpolated_misfit(evaluations_of(m), [&](const design::Evaluation& at) {
       double var = 0.0;
-      const double c = chi2_without(means, ser, k, left_out, &var);
+      const double c = chi2_without(at, left_out, &var);
       return design::MisfitValue{c, std::sqrt(var)};
     });
   };
@@ -826,7 +864,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         auto& c = out.candidates[chosen[k]];
         const Point& pt = point_of(order[chosen[k]], chosen_value[k]);
         c.confirmed_value = chosen_value[k];
-        c.confirmed_chi2 = chi2_at(pt);
+        c.confirmed_chi2 = chi2_at(pt, own_scatter(order[chosen[k]], pt.p));
         c.confirmed_seeds = static_cast<int>(pt.features.size());
       }
     };
@@ -879,7 +917,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         auto& c = out.candidates[r];
         for (const auto& p : points[order[r]]) {
           if (static_cast<int>(p.features.size()) <= o.signature_seeds || same_value(p.p, c.nominal)) continue;
-          const double chi2 = chi2_at(p);
+          const double chi2 = chi2_at(p, own_scatter(order[r], p.p));
           if (chi2 < *c.confirmed_chi2) {
             c.confirmed_chi2 = chi2, c.confirmed_value = p.p;
             c.confirmed_seeds = static_cast<int>(p.features.size());
@@ -978,7 +1016,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   for (const auto& p : pts) {
     FitPoint fp;
     fp.value = p.p;
-    fp.chi2 = chi2_at(p);
+    fp.chi2 = chi2_at(p, own_scatter(best_index, p.p));
     fp.rmse_N = design::rmse(out.recording_N, design::mean_series(p.totals));
     fp.seeds = static_cast<int>(p.features.size());
     sel.evaluations.push_back(fp);
@@ -1062,7 +1100,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       for (auto& e : ev) {
         for (std::size_t f = 0; f < e.feature_means.size() && f < sd_f.size(); ++f) {
           const double draw = normal(rng);
-          if (std::isfinite(e.feature_means[f])) e.feature_means[f] += draw * sd_f[f] / std::sqrt(e.seeds);
+          const double own = f < e.feature_sd.size() && scatter_free[f] && std::isfinite(e.feature_sd[f]) ? e.feature_sd[f] : 0.0;
+          if (std::isfinite(e.feature_means[f])) e.feature_means[f] += draw * std::max(sd_f[f], own) / std::sqrt(e.seeds);
         }
         for (auto& x : z) x = normal(rng);
         for (std::size_t t = 0; t < std::min(e.series.size(), n); ++t) {
@@ -1124,13 +1163,13 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         if (!same_value(e.value, sel.value)) continue;
         auto others = after_features;
         others.erase(others.begin() + static_cast<std::ptrdiff_t>(s));
-        e = {e.value, column_means(others), design::mean_series(after_totals, s), static_cast<double>(others.size())};
+        e = {e.value, column_means(others), design::mean_series(after_totals, s), static_cast<double>(others.size()), e.feature_sd};
       }
       std::vector<double> target;
       for (const auto& f : after_features[s]) target.push_back(f.value);
       const auto& target_N = after_totals[s];
-      const auto g = design::interpolated_misfit(std::move(ev), [&](const std::vector<double>& m, const std::vector<double>& ser, double k) {
-        return chi2_against(target, target_N, m, ser, k, none_left_out);
+      const auto g = design::interpolated_misfit(std::move(ev), [&](const design::Evaluation& at) {
+        return design::MisfitValue{chi2_against(target, target_N, at.feature_means, at.series, at.seeds, at.feature_sd, none_left_out)};
       });
       theta.push_back(design::misfit_minimum(g, nu, best.lo, best.hi).value);
     }
@@ -1250,8 +1289,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       const RunSet pr = run.run(pj);
       DiagnosisResult::PairTrial trial;
       trial.mechanism = m2.name, trial.parameter = m2.parameter, trial.value = v2;
-      trial.chi2_pair = chi2_at(Point{v2, pr.features, pr.totals});
-      trial.chi2_single = chi2_at(Point{sel.value, after_features, after_totals});
+      trial.chi2_pair = chi2_at(Point{v2, pr.features, pr.totals}, seed_scatter(pr.features));
+      trial.chi2_single = chi2_at(Point{sel.value, after_features, after_totals}, own_scatter(best_index, sel.value));
       trial.kept = trial.chi2_pair + 2.0 < trial.chi2_single - 9.0;
       if (trial.kept) {
         DiagnosisResult::Selected p2;

@@ -390,20 +390,25 @@ std::vector<MisfitSample> interpolated_misfit(std::vector<Evaluation> ev, const 
   std::sort(ev.begin(), ev.end(), [](const Evaluation& a, const Evaluation& b) { return a.value < b.value; });
   std::vector<MisfitSample> out;
   if (ev.size() == 1) {
-    const MisfitValue v = chi2(ev[0].feature_means, ev[0].series, ev[0].seeds);
+    const MisfitValue v = chi2(ev[0]);
     out.push_back({ev[0].value, v.chi2, v.sd});
   }
   for (std::size_t i = 0; i + 1 < ev.size(); ++i) {
     const Evaluation &a = ev[i], &b = ev[i + 1];
-    std::vector<double> m(std::min(a.feature_means.size(), b.feature_means.size()));
-    std::vector<double> s(std::min(a.series.size(), b.series.size()));
+    Evaluation at;
+    at.feature_means.resize(std::min(a.feature_means.size(), b.feature_means.size()));
+    at.series.resize(std::min(a.series.size(), b.series.size()));
+    at.feature_sd.resize(std::min(a.feature_sd.size(), b.feature_sd.size()));
     for (int j = i == 0 ? 0 : 1; j <= steps; ++j) {
       const double t = static_cast<double>(j) / steps;
-      for (std::size_t f = 0; f < m.size(); ++f) m[f] = (1.0 - t) * a.feature_means[f] + t * b.feature_means[f];
-      for (std::size_t q = 0; q < s.size(); ++q) s[q] = (1.0 - t) * a.series[q] + t * b.series[q];
-      const double seeds = 1.0 / ((1.0 - t) / a.seeds + t / b.seeds);
-      const MisfitValue v = chi2(m, s, seeds);
-      out.push_back({(1.0 - t) * a.value + t * b.value, v.chi2, v.sd});
+      const auto mix = [t](double x, double y) { return (1.0 - t) * x + t * y; };
+      at.value = mix(a.value, b.value);
+      for (std::size_t f = 0; f < at.feature_means.size(); ++f) at.feature_means[f] = mix(a.feature_means[f], b.feature_means[f]);
+      for (std::size_t q = 0; q < at.series.size(); ++q) at.series[q] = mix(a.series[q], b.series[q]);
+      for (std::size_t f = 0; f < at.feature_sd.size(); ++f) at.feature_sd[f] = mix(a.feature_sd[f], b.feature_sd[f]);  // NaN stays NaN
+      at.seeds = 1.0 / ((1.0 - t) / a.seeds + t / b.seeds);
+      const MisfitValue v = chi2(at);
+      out.push_back({at.value, v.chi2, v.sd});
     }
   }
   return out;

@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <rampart/design/diagnosis.h>
@@ -171,7 +172,8 @@ TEST_CASE("the fit's surrogate: features linear between evaluations, the minimum
   // x = 0.5; evaluated at 0, 0.5, 0.72 and 1.0, as peer-02's side-wall friction fit was.
   const auto f = [](double x) { return 1.0 - std::exp(-x / 0.2); };
   const double observed = f(0.5), sd = 0.01;
-  const design::MisfitFunction chi2 = [&](const std::vector<double>& m, const std::vector<double>&, double) {
+  const design::MisfitFunction chi2 = [&](const design::Evaluation& at) {
+    const auto& m = at.feature_means;
     return (m[0] - observed) * (m[0] - observed) / (sd * sd);
   };
   std::vector<design::Evaluation> ev;
@@ -190,7 +192,8 @@ TEST_CASE("the fit's surrogate: features linear between evaluations, the minimum
 
   // Linear features: χ² = A·(x − x0)² exactly between the evaluations (a feature of slope 2
   // and σ = 0.1: A = 400, so Δχ² = 1 at x0 ± 0.05); the minimum between two evaluations.
-  const design::MisfitFunction lin = [](const std::vector<double>& m2, const std::vector<double>&, double) {
+  const design::MisfitFunction lin = [](const design::Evaluation& at) {
+    const auto& m2 = at.feature_means;
     return (m2[0] - 2.0 * 0.3) * (m2[0] - 2.0 * 0.3) / 0.01;
   };
   const auto g2 = design::interpolated_misfit({{0.0, {0.0}, {}, 5.0}, {1.0, {2.0}, {}, 2.0}}, lin, 1000);
@@ -199,8 +202,8 @@ TEST_CASE("the fit's surrogate: features linear between evaluations, the minimum
   CHECK(m2.lo == doctest::Approx(0.25).epsilon(1e-3));
   CHECK(m2.hi == doctest::Approx(0.35).epsilon(1e-3));
   // χ²_min/ν above 1 widens the level: the interval scales with √(χ²_min/ν) when χ²_min > ν.
-  const design::MisfitFunction offset = [&](const std::vector<double>& m3, const std::vector<double>& s, double k) {
-    return 40.0 + lin(m3, s, k).chi2;
+  const design::MisfitFunction offset = [&](const design::Evaluation& at) {
+    return 40.0 + lin(at).chi2;
   };
   const auto m3 = design::misfit_minimum(design::interpolated_misfit({{0.0, {0.0}, {}, 5.0}, {1.0, {2.0}, {}, 2.0}}, offset, 1000), 10.0,
                                          0.0, 1.0);
@@ -215,8 +218,8 @@ TEST_CASE("the fit's surrogate: features linear between evaluations, the minimum
   CHECK(m4.hi == doctest::Approx(1.5));
   // The values' own noise: the linear misfit with an s.d. of 3 at every sample. A value is outside
   // only beyond Δχ² = 1 plus √(3² + 3²): 400·(x − 0.3)² ≤ 1 + 3√2 gives 0.3 ± 0.1151.
-  const design::MisfitFunction noisy = [&](const std::vector<double>& m6, const std::vector<double>& s, double k) {
-    return design::MisfitValue{lin(m6, s, k).chi2, 3.0};
+  const design::MisfitFunction noisy = [&](const design::Evaluation& at) {
+    return design::MisfitValue{lin(at).chi2, 3.0};
   };
   const auto m6 = design::misfit_minimum(design::interpolated_misfit({{0.0, {0.0}, {}, 5.0}, {1.0, {2.0}, {}, 2.0}}, noisy, 1000), 1.0,
                                          0.0, 1.0);
@@ -232,12 +235,27 @@ TEST_CASE("the fit's surrogate: features linear between evaluations, the minimum
   CHECK(m7.lo < 0.2);
   // The seed count is interpolated as 1/k: halfway between 5 and 2 seeds, k = 1/(0.5/5 + 0.5/2).
   double seen_k = 0.0;
-  const design::MisfitFunction seeds = [&](const std::vector<double>& m5, const std::vector<double>&, double k) {
-    if (std::abs(m5[0] - 1.0) < 1e-12) seen_k = k;
+  const design::MisfitFunction seeds = [&](const design::Evaluation& at) {
+    if (std::abs(at.feature_means[0] - 1.0) < 1e-12) seen_k = at.seeds;
     return 0.0;
   };
   design::interpolated_misfit({{0.0, {0.0}, {}, 5.0}, {1.0, {2.0}, {}, 2.0}}, seeds, 2);
   CHECK(seen_k == doctest::Approx(1.0 / (0.5 / 5.0 + 0.5 / 2.0)));
+  // The features' scatter is interpolated like their means where both neighbours give it; a
+  // scatter unknown on one side (NaN) stays unknown, and none given on one side gives none.
+  std::vector<double> seen_sd, seen_value;
+  const design::MisfitFunction scatter = [&](const design::Evaluation& at) {
+    if (std::abs(at.feature_means[0] - 1.0) < 1e-12) seen_sd = at.feature_sd, seen_value = {at.value};
+    return 0.0;
+  };
+  const double unknown = std::numeric_limits<double>::quiet_NaN();
+  design::interpolated_misfit({{0.0, {0.0, 0.0}, {}, 5.0, {0.0, unknown}}, {1.0, {2.0, 0.0}, {}, 2.0, {0.4, 1.0}}}, scatter, 2);
+  REQUIRE(seen_sd.size() == 2);
+  CHECK(seen_value[0] == doctest::Approx(0.5));
+  CHECK(seen_sd[0] == doctest::Approx(0.2));
+  CHECK(std::isnan(seen_sd[1]));
+  design::interpolated_misfit({{0.0, {0.0}, {}, 5.0}, {1.0, {2.0}, {}, 2.0, {0.4}}}, scatter, 2);
+  CHECK(seen_sd.empty());
 }
 
 TEST_CASE("a costly candidate is left unconfirmed only when its screening is out of reach of the best") {

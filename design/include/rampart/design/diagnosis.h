@@ -120,13 +120,17 @@ SignatureFit fit_signature(const std::vector<double>& deviation_z, const std::ve
                            double a_max, int parameters = 1);
 
 // The misfit between evaluated values of one parameter, from a surrogate: each evaluation's
-// feature means, mean force history and seed count are taken linear in the parameter between
-// neighbouring evaluations (1/seeds too) and scored by `chi2`. Features move smoothly with a
-// parameter where χ² need not be a parabola. Evaluations in any order; nothing is extrapolated.
+// feature means, mean force history, feature scatter and seed count are taken linear in the
+// parameter between neighbouring evaluations (1/seeds too) and scored by `chi2`. Features move
+// smoothly with a parameter where χ² need not be a parabola. Evaluations in any order; nothing
+// is extrapolated.
 struct Evaluation {
   double value = 0.0;
   std::vector<double> feature_means, series;
   double seeds = 1.0;
+  // The seeds' scatter (s.d.) of each feature at this value where the caller knows it (NaN where
+  // not; empty: for none). Interpolated only where both neighbours give it.
+  std::vector<double> feature_sd = {};
 };
 // A misfit and its sampling s.d.: the evaluations' means carry their seeds' noise, so the χ²
 // computed from them scatters about its expectation (0 where the caller does not know it).
@@ -137,7 +141,8 @@ struct MisfitValue {
 struct MisfitSample {
   double value = 0.0, chi2 = 0.0, chi2_sd = 0.0;
 };
-using MisfitFunction = std::function<MisfitValue(const std::vector<double>& feature_means, const std::vector<double>& series, double seeds)>;
+// `at`: an evaluation or a point interpolated between two (its value, means, series, seeds, scatter).
+using MisfitFunction = std::function<MisfitValue(const Evaluation& at)>;
 std::vector<MisfitSample> interpolated_misfit(std::vector<Evaluation> evaluations, const MisfitFunction& chi2, int steps = 64);
 
 // The sampled misfit's minimum and its interval: where it stays within Δχ² = max(1, χ²_min/ν)
