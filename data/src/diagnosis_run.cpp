@@ -679,24 +679,18 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     if (features.size() < 2) return std::vector<double>(out.before.size(), nan);
     return sd_of_compared(design::feature_stats(features));
   };
-  // A scatter-free feature's scatter at value x of mechanism m: s.d. = b·|x − nominal|, b pooled
-  // over the values run with two seeds or more, b² = Σ(n−1)s² / Σ(n−1)(x−x₀)² (none at the
-  // scenario's value, by definition; random sizes scatter the mass in proportion to their spread).
-  // NaN where nothing is known; the other features NaN (they keep the ensemble's).
+  // A scatter-free feature's scatter at value x of mechanism m (design::scatter_grown_from, over
+  // the mechanism's values run); the other features NaN: they keep the ensemble's.
   const auto own_scatter = [&](std::size_t m, double x) {
-    std::vector<double> num(out.before.size(), 0.0), den(out.before.size(), 0.0);
+    std::vector<std::vector<design::ScatterSample>> samples(out.before.size());
     for (const auto& p : points[m]) {
-      const double dx = p.p - lib[m].nominal;
       if (p.features.size() < 2 || same_value(p.p, lib[m].nominal)) continue;
       const auto s = seed_scatter(p.features);
-      const double dof = static_cast<double>(p.features.size() - 1);
-      for (std::size_t i = 0; i < s.size(); ++i) {
-        if (std::isfinite(s[i])) num[i] += dof * s[i] * s[i], den[i] += dof * dx * dx;
-      }
+      for (std::size_t i = 0; i < s.size(); ++i) samples[i].push_back({p.p, s[i], static_cast<int>(p.features.size())});
     }
     std::vector<double> sd(out.before.size(), nan);
     for (std::size_t i = 0; i < sd.size(); ++i) {
-      if (scatter_free[i] && den[i] > 0.0) sd[i] = std::sqrt(num[i] / den[i]) * std::abs(x - lib[m].nominal);
+      if (scatter_free[i]) sd[i] = design::scatter_grown_from(samples[i], lib[m].nominal, x);
     }
     return sd;
   };

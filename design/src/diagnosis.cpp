@@ -110,6 +110,17 @@ ForceRecord resample_force(const ForceRecord& f, double interval_s) {
 
 double resolution_floor(double value) { return 1e-4 * std::abs(value) + 1e-12; }
 
+double scatter_grown_from(const std::vector<ScatterSample>& samples, double nominal, double x) {
+  double num = 0.0, den = 0.0;
+  for (const auto& s : samples) {
+    const double dx = s.value - nominal;
+    if (s.seeds < 2 || dx == 0.0 || !std::isfinite(s.sd)) continue;
+    const double dof = static_cast<double>(s.seeds - 1);
+    num += dof * s.sd * s.sd, den += dof * dx * dx;
+  }
+  return den > 0.0 ? std::sqrt(num / den) * std::abs(x - nominal) : std::numeric_limits<double>::quiet_NaN();
+}
+
 double sensor_noise_sd(const ForceRecord& rec, double t_before_s) {
   std::vector<double> before;
   for (std::size_t i = 0; i < rec.t_s.size() && rec.t_s[i] < t_before_s; ++i) before.push_back(rec.total_N[i]);

@@ -304,3 +304,17 @@ TEST_CASE("the search brackets a minimum the surrogate's straight lines would cr
   mm.value = 0.25, mm.at_end = true;
   CHECK(design::next_search_value({0.0, 0.25}, mm, 0.0, 1.5).value() == doctest::Approx(0.5));
 }
+
+TEST_CASE("a feature without scatter at the scenario's value: its scatter grows with the departure, pooled over the values run") {
+  // 0.2 with s.d. 0.1 and 0.4 with 0.2 (three seeds each): b² = (2·0.01 + 2·0.04)/(2·0.04 + 2·0.16)
+  // = 0.25, so 0.15 at 0.3 and at −0.3 (either side); a one-seed value and the nominal itself
+  // carry no scatter estimate.
+  const std::vector<design::ScatterSample> runs = {{0.2, 0.1, 3}, {0.4, 0.2, 3}, {0.9, 5.0, 1}, {0.0, 7.0, 5}};
+  CHECK(design::scatter_grown_from(runs, 0.0, 0.3) == doctest::Approx(0.15));
+  CHECK(design::scatter_grown_from(runs, 0.0, -0.3) == doctest::Approx(0.15));
+  CHECK(design::scatter_grown_from(runs, 0.0, 0.0) == 0.0);
+  // Seeds weigh by their degrees of freedom: 0.2 with s.d. 0.1 over 5 seeds, 0.4 with 0 over 2.
+  CHECK(design::scatter_grown_from({{0.2, 0.1, 5}, {0.4, 0.0, 2}}, 0.0, 1.0) == doctest::Approx(std::sqrt(0.04 / (0.16 + 0.16))));
+  CHECK(std::isnan(design::scatter_grown_from({{0.9, 5.0, 1}}, 0.0, 0.5)));
+  CHECK(std::isnan(design::scatter_grown_from({}, 0.0, 0.5)));
+}

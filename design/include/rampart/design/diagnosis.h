@@ -72,6 +72,16 @@ double student_t_threshold(double z_normal, double dof);
 // the mass retained) is still only as exact as the recording prints it.
 double resolution_floor(double value);
 
+// The seed scatter at value x of a feature that has none at the scenario's own value x₀ (the
+// retained mass when no grain leaves the flume), where a mechanism makes it scatter: s.d. =
+// b·|x − x₀|, with b² = Σ(n−1)s² / Σ(n−1)(x−x₀)² pooled over the values run with n ≥ 2 seeds
+// (random sizes scatter a mass in proportion to their spread). NaN when no such value was run.
+struct ScatterSample {
+  double value = 0.0, sd = 0.0;
+  int seeds = 0;
+};
+double scatter_grown_from(const std::vector<ScatterSample>& samples, double nominal, double x);
+
 std::vector<FeatureDeviation> compare_features(const std::vector<Feature>& observed, const FeatureStats& ensemble,
                                                const std::vector<double>& sensor_sigma, double z_threshold = 3.0);
 
