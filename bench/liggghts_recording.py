@@ -12,11 +12,15 @@ then writes what a lab hands over, as the peer recordings are (SCENARIO.md §6):
 
   python3 bench/liggghts_recording.py OUT_DIR NAME [--particle-friction MU] [--basal-friction MU]
       [--sidewall-friction MU] [--restitution E] [--cohesion K_J_per_m3] [--rolling-epsd2 MU_R]
-      [--rolling-cdt MU_R] [--size-spread W] [--packing N] [--noise-seed N] [--np RANKS]
+      [--rolling-cdt MU_R] [--size-spread W] [--viscous GAMMA_kg_per_s] [--packing N] [--noise-seed N]
+      [--np RANKS]
 
 --size-spread W inserts five equally numerous diameters d·(1 + W·k/2), k = -2..2 (LIGGGHTS-PUBLIC
 3.8 templates take one constant radius each), by count as the deck does: the count and the mean
 diameter are kept, the mass rises by the mean of (1 + W·k/2)^3.
+
+--viscous GAMMA adds LAMMPS's `fix viscous`, a force −γ·v on every grain from insertion on (γ in
+kg/s, the same for every grain): the one drag a LIGGGHTS-PUBLIC deck has without a CFD coupling.
 
 --packing N draws another packing (the insertion seeds of the deck, shifted to the N-th primes
 after them); the deck's own is N = 0. Needs the Debian package `liggghts` (installed if missing,
@@ -125,6 +129,10 @@ def edit_deck(text, a):
                       lambda m: m.group(1) + " 5 " + " ".join(f"pts{i + 1} 0.2" for i in range(5)), text, count=1, flags=re.M)
         effect["size_spread"] = a.size_spread
         effect["diameters_m"] = [2 * r for r in radii]
+    if a.viscous is not None:
+        text = re.sub(r"^(fix integr all nve/sphere)$", lambda m: m.group(1) + f"\nfix visc all viscous {a.viscous:.10g}",
+                      text, count=1, flags=re.M)
+        effect["viscous_gamma_kg_per_s"] = a.viscous
     if a.packing:
         for seed in re.findall(r"\b(15485863|32452843|49979687)\b", text):
             text = text.replace(seed, str(next_prime(int(seed), a.packing)), 1)
@@ -162,7 +170,7 @@ def main():
     p.add_argument("out_dir")
     p.add_argument("name")
     for flag in ("particle-friction", "basal-friction", "sidewall-friction", "restitution", "cohesion",
-                 "rolling-epsd2", "rolling-cdt", "size-spread"):
+                 "rolling-epsd2", "rolling-cdt", "size-spread", "viscous"):
         p.add_argument("--" + flag, type=float)
     p.add_argument("--packing", type=int, default=0)
     p.add_argument("--noise-seed", type=int, default=1)
@@ -170,6 +178,8 @@ def main():
     a = p.parse_args()
     if a.size_spread is not None and not 0.0 <= a.size_spread < 1.0:
         p.error(f"--size-spread {a.size_spread}: the smallest diameter d·(1 - W) must stay positive; allowed 0 <= W < 1")
+    if a.viscous is not None and not a.viscous > 0.0:
+        p.error(f"--viscous {a.viscous}: a damping coefficient in kg/s; allowed > 0")
     if shutil.which("liggghts") is None:
         sudo = [] if os.geteuid() == 0 else ["sudo"]
         subprocess.run(sudo + ["apt-get", "install", "-y", "-qq", "liggghts"], check=True,
