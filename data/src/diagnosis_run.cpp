@@ -567,9 +567,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   std::vector<double> sd_f = sd_of_compared(stats);  // the ensemble's
   // Features the scenario as given leaves without seed scatter — the retained mass, when every
   // grain stays behind the barrier in every run — would be weighed at their resolution floor
-  // everywhere. Where a mechanism makes them scatter (random grain sizes: a LIGGGHTS recording of
-  // five sizes 3.5–6.5 mm, fitted by uniform sizes of w ≈ 0.4 whose 8000 draws scatter the mass by
-  // 1.3 %, was pinned by the mass's noisy means and missed the mass-equivalent 0.367 by 0.015), the
+  // everywhere. Where a mechanism makes them scatter (random grain sizes: 8000 uniform sizes of
+  // w ≈ 0.4 scatter the mass by 1.3 %, and a LIGGGHTS recording of five sizes scored χ² 30 000 at
+  // 0.412 on its two seeds' mean mass; grains over the barrier at a low basal friction), the
   // value's own scatter stands in for the ensemble's (own_scatter below).
   std::vector<char> scatter_free(out.before.size(), 0);
   for (std::size_t i = 0; i < out.before.size(); ++i) {
