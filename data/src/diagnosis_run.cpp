@@ -586,6 +586,10 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // the larger bound). The fit's interval uses it (design::misfit_minimum).
   // `own_sd` (per compared feature, NaN where unknown; may be empty): the evaluated value's own
   // seed scatter, used for the scatter-free features.
+  const auto sd_for = [&](std::size_t i, const std::vector<double>& own_sd) {
+    const bool own = scatter_free[i] && i < own_sd.size() && std::isfinite(own_sd[i]);
+    return own ? std::max(sd_f[i], own_sd[i]) : sd_f[i];
+  };
   const auto chi2_against = [&](const std::vector<double>& target_features, const std::vector<double>& target_N,
                                 const std::vector<double>& means, const std::vector<double>& series, double k,
                                 const std::vector<double>& own_sd, std::size_t left_out, double* variance = nullptr) {
@@ -596,8 +600,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     };
     for (std::size_t i = 0; i < means.size(); ++i) {
       if (i == left_out || !std::isfinite(out.before[i].z) || !std::isfinite(means[i]) || !std::isfinite(target_features[i])) continue;
-      double sd = sd_f[i];
-      if (scatter_free[i] && i < own_sd.size() && std::isfinite(own_sd[i])) sd = std::max(sd, own_sd[i]);
+      const double sd = sd_for(i, own_sd);
       const double floor = design::resolution_floor(means[i]);
       const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
       add((target_features[i] - means[i]) * (target_features[i] - means[i]) / v, sd * sd / k / v);
@@ -1094,8 +1097,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       for (auto& e : ev) {
         for (std::size_t f = 0; f < e.feature_means.size() && f < sd_f.size(); ++f) {
           const double draw = normal(rng);
-          const double own = f < e.feature_sd.size() && scatter_free[f] && std::isfinite(e.feature_sd[f]) ? e.feature_sd[f] : 0.0;
-          if (std::isfinite(e.feature_means[f])) e.feature_means[f] += draw * std::max(sd_f[f], own) / std::sqrt(e.seeds);
+          if (std::isfinite(e.feature_means[f])) e.feature_means[f] += draw * sd_for(f, e.feature_sd) / std::sqrt(e.seeds);
         }
         for (auto& x : z) x = normal(rng);
         for (std::size_t t = 0; t < std::min(e.series.size(), n); ++t) {
