@@ -1185,7 +1185,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // Δχ² interval is taken again with it, and the terms above are added to it as before. Only here:
   // the other steps keep the ensemble's scatter.
   if (!best.discrete && after_features.size() >= 3 && pts.size() >= 2) {
-    auto sd_wider = sd_of_compared(design::feature_stats(after_features));
+    auto sd_wider = seed_scatter(after_features);  // three seeds or more here
     std::vector<std::string> larger;
     for (std::size_t i = 0; i < sd_wider.size(); ++i) {
       if (!std::isfinite(sd_wider[i]) || sd_wider[i] <= sd_f[i]) {
