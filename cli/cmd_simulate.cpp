@@ -48,7 +48,9 @@ std::shared_ptr<SimulateOptions> setup_simulate(CLI::App& app) {
   sub->footer(
       "\nWrites into the output folder: force.csv (t_s,F_total_N,F_cell1_N,...), probe-<name>.csv\n"
       "(t_s,v_mean_mps,h_flow_m,Fr,n_particles,mass_kg), summary.json and, with --snapshots,\n"
-      "snapshots/particles.pvd. Ctrl-C stops the run; what was simulated is written, marked partial.\n");
+      "snapshots/particles.pvd. A run whose deposit comes to rest stops there and its records hold the values at\n"
+      "rest to the duration (summary.json rest_from_s; [run] stop_at_rest = false runs to the end).\n"
+      "Ctrl-C stops the run; what was simulated is written, marked partial.\n");
   return o;
 }
 

@@ -176,6 +176,7 @@ Scenario parse_scenario(std::string_view text, std::string origin, const std::fi
     s.settle.kinetic_energy_J = r.positive("settle_kinetic_energy_J", 1e-6, "J");
     s.settle.check_interval_s = r.positive("settle_check_interval_s", 0.02, "s");
     s.settle.max_time_s = r.positive("settle_max_time_s", 5.0, "s");
+    s.stop_at_rest = r.flag("stop_at_rest").value_or(true);
     r.finish();
   }
   {

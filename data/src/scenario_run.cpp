@@ -41,6 +41,96 @@ void measure_deposit(const Scenario& sc, const engine::Simulation& sim, design::
   if (h > 0.0) rec.deposit_bulk_density_kg_per_m3 = m_window / (sc.deposit_window_m * sc.width_m * h);
 }
 
+namespace {
+
+// A deposit at rest records nothing new, and its steps are the dearest of a run (every grain in
+// contact: flume-A's last 0.6 s, at rest, took a third of its wall time). The run is at rest when,
+// after the flow has moved (kinetic energy above 100 times the settling threshold, so the settled
+// bed at the gate's opening is not rest), the kinetic energy, translational and rotational, stays
+// below the settling threshold (SCENARIO.md §5.2's criterion of rest) at every settling check over
+// rest_checks checks, and the barrier's force along the flume agrees between the two halves of that
+// window to steady_fraction of its value (flume-A at rest: the force's 1 ms samples scatter by
+// 0.013 %; its seeds' late force by 2 %).
+class RestWatch {
+ public:
+  static constexpr int rest_checks = 5;
+  static constexpr double steady_fraction = 1e-3;
+  static constexpr double steady_floor_N = 1e-6;  // a barrier the flow never loaded is steady at 0
+
+  RestWatch(const Scenario& sc, const engine::Simulation& sim, Vec3 t_barrier)
+      : sim_(sim), barrier_(sim.wall("barrier")), t_barrier_(t_barrier), threshold_J_(sc.settle.kinetic_energy_J),
+        check_s_(sc.settle.check_interval_s) {}
+
+  double window_s() const { return rest_checks * check_s_; }
+
+  // Called after each slice of the flow; checks at every settling interval.
+  bool at_rest() {
+    if (sim_.time_s() + 1e-9 < next_check_s_) return false;
+    next_check_s_ = sim_.time_s() + check_s_;
+    const double e = sim_.kinetic_energy_J() + sim_.rotational_energy_J();
+    moved_ = moved_ || e > 100.0 * threshold_J_;
+    quiet_checks_ = moved_ && e < threshold_J_ ? quiet_checks_ + 1 : 0;
+    return quiet_checks_ >= rest_checks && force_steady();
+  }
+
+ private:
+  bool force_steady() const {
+    const auto& w = sim_.wall_samples(barrier_);
+    const double t_from = sim_.time_s() - window_s(), t_mid = sim_.time_s() - 0.5 * window_s();
+    double sum[2] = {0.0, 0.0};
+    int n[2] = {0, 0};
+    for (auto it = w.rbegin(); it != w.rend() && it->t_s > t_from; ++it) {
+      const int half = it->t_s > t_mid ? 1 : 0;
+      sum[half] += dot(it->force, t_barrier_);
+      ++n[half];
+    }
+    if (n[0] == 0 || n[1] == 0) return false;
+    const double a = sum[0] / n[0], b = sum[1] / n[1];
+    return std::abs(a - b) <= steady_fraction * std::max(std::abs(a), std::abs(b)) + steady_floor_N;
+  }
+
+  const engine::Simulation& sim_;
+  engine::WallId barrier_;
+  Vec3 t_barrier_;
+  double threshold_J_, check_s_;
+  double next_check_s_ = 0.0;
+  bool moved_ = false;
+  int quiet_checks_ = 0;
+};
+
+// Holds the records of a run stopped at rest to the scenario's duration: each load cell at its mean
+// over the rest window, each probe at its last sample, at their own intervals.
+void hold_at_rest(const Scenario& sc, double window_s, design::RunRecord& rec) {
+  const double t_stop = sc.duration_s + 1e-9;
+  const auto extend_times = [&](std::vector<double>& t, double every_s) {
+    const std::size_t n0 = t.size();
+    const double t_last = t.back();
+    for (int k = 1; t_last + k * every_s <= t_stop; ++k) t.push_back(std::round((t_last + k * every_s) * 1e9) / 1e9);
+    return t.size() - n0;
+  };
+  auto& f = rec.force;
+  if (f.t_s.size() >= 2) {
+    const double every_s = f.t_s.back() - f.t_s[f.t_s.size() - 2];
+    std::size_t from = f.t_s.size();
+    while (from > 0 && f.t_s[from - 1] > f.t_s.back() - window_s) --from;
+    const std::size_t added = extend_times(f.t_s, every_s);
+    const auto hold = [&](std::vector<double>& v) {
+      double mean = 0.0;
+      for (std::size_t i = from; i < v.size(); ++i) mean += v[i] / static_cast<double>(v.size() - from);
+      v.insert(v.end(), added, mean);
+    };
+    for (auto& c : f.cell_N) hold(c);
+    hold(f.total_N);
+  }
+  for (auto& p : rec.probes) {
+    if (p.t_s.size() < 2) continue;
+    const std::size_t added = extend_times(p.t_s, p.t_s.back() - p.t_s[p.t_s.size() - 2]);
+    for (auto* v : {&p.v_mps, &p.h_flow_m, &p.n_particles, &p.mass_kg}) v->insert(v->end(), added, v->back());
+  }
+}
+
+}  // namespace
+
 RunResult run_scenario(const Scenario& sc, std::uint64_t seed, int threads, const RunControl& control) {
   const auto wall0 = std::chrono::steady_clock::now();
   auto sim = engine::Simulation::create(build_simulation_spec(sc, seed, threads));
@@ -99,6 +189,7 @@ RunResult run_scenario(const Scenario& sc, std::uint64_t seed, int threads, cons
   if (settled) maybe_snapshot();
   // Advance in slices of one probe interval: small enough to stop promptly, large enough to cost nothing.
   const double slice = std::min(sc.probe_interval_s, sc.snapshot_interval_s > 0 ? sc.snapshot_interval_s : 1e9);
+  RestWatch rest(sc, sim, t_barrier);
   while (settled && sim.time_s() < sc.duration_s - 0.5 * out.dt_s) {
     if (stopped()) {
       out.partial = true;
@@ -107,6 +198,11 @@ RunResult run_scenario(const Scenario& sc, std::uint64_t seed, int threads, cons
     sim.advance_to(std::min(sc.duration_s, sim.time_s() + slice));
     maybe_snapshot();
     report("flow", sim.time_s(), sc.duration_s);
+    if (sc.stop_at_rest && rest.at_rest()) {
+      out.rest_from_s = sim.time_s();
+      out.rest_window_s = rest.window_s();
+      break;
+    }
   }
   out.t_end_s = sim.time_s();
   out.flow_steps = sim.steps();
@@ -151,6 +247,7 @@ RunResult run_scenario(const Scenario& sc, std::uint64_t seed, int threads, cons
     }
     out.record.probes.push_back(std::move(pr));
   }
+  if (out.rest_from_s) hold_at_rest(sc, out.rest_window_s, out.record);
   measure_deposit(sc, sim, out.record);
   out.wall_s = seconds_since(wall0);
   return out;

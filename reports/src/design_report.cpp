@@ -377,8 +377,10 @@ ReportOutput simulation_report(const json& s, const std::filesystem::path& run_d
                                         num(s["total_mass_kg"].get<double>()), s.value("n_deleted", 0))},
               {"time step, steps", fmt::format("{} s, {} after settling ({} settling steps)", num(s["dt_s"].get<double>()),
                                                s.value("steps", 0), s.value("settle_steps", 0))},
-              {"simulated, wall time", fmt::format("{} s of {} s, {} s", num(s["t_end_s"].get<double>()),
-                                                   num(s["duration_s"].get<double>()), num(s["wall_s"].get<double>()))},
+              {"simulated, wall time",
+               fmt::format("{} s of {} s{}, {} s", num(s["t_end_s"].get<double>()), num(s["duration_s"].get<double>()),
+                           s.contains("rest_from_s") && s["rest_from_s"].is_number() ? " (at rest: the records hold its values to the end)" : "",
+                           num(s["wall_s"].get<double>()))},
               {"slope", fmt::format("{}°", num(s["slope_deg"].get<double>()))},
               {"arrival rule", s.value("arrival_rule", std::string())}};
   d.blocks.push_back(table_block(run));

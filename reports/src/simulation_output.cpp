@@ -94,6 +94,7 @@ ordered_json simulation_summary_json(const data::Scenario& sc, const data::RunRe
   j["settle_steps"] = run.settle_steps;
   j["settle_time_s"] = json_number(run.settle_time_s);
   j["t_end_s"] = json_number(run.t_end_s);
+  j["rest_from_s"] = opt(run.rest_from_s);
   j["duration_s"] = sc.duration_s;
   j["wall_s"] = json_number(run.wall_s);
   j["slope_deg"] = run.record.slope_deg;
@@ -101,6 +102,11 @@ ordered_json simulation_summary_json(const data::Scenario& sc, const data::RunRe
   j["barrier_height_m"] = sc.barrier.height_m;
   j["files"] = ordered_json::array();
   j["notes"] = s.notes;
+  if (run.rest_from_s) {
+    j["notes"].push_back(fmt::format("at rest from t = {:.4g} s (kinetic energy below {:.3g} J over {} s, barrier force steady): the run "
+                                     "stopped there and the records to {} s hold the values at rest ([run] stop_at_rest)",
+                                     *run.rest_from_s, sc.settle.kinetic_energy_J, run.rest_window_s, sc.duration_s));
+  }
   ordered_json warnings = ordered_json::array();
   if (sc.quick) warnings.push_back("quick variant: coarser than the validation case; numbers are for tests, not design");
   if (!sc.coarse_grained.empty()) warnings.push_back("coarse-grained particles: " + sc.coarse_grained);

@@ -105,7 +105,7 @@ add_test(NAME cli:simulate-interrupted
 # the cores), then the comparison with the LIGGGHTS ensemble, each quantity within 2 sigma, for
 # the quantities three seeds can judge (tests/cli/validation-flume-a-3-seeds.toml says which).
 foreach(seed 1 2 3)
-  rampart_cli_test(validation-flume-a-seed-${seed} 0 "flume-a: done \\(seed ${seed}, 8000 particles, 62500 steps"
+  rampart_cli_test(validation-flume-a-seed-${seed} 0 "flume-a: done \\(seed ${seed}, 8000 particles, [0-9]+ steps"
     ARGS simulate flume-a --seed ${seed} --out validation-runs/flume-a/seed-${seed} --threads 1 --quiet)
   set_tests_properties(cli:validation-flume-a-seed-${seed} PROPERTIES FIXTURES_SETUP flume_a_runs)
 endforeach()

@@ -166,7 +166,8 @@ TEST_CASE("a tiny scenario runs: the load cells see the deposit, the probe the f
   CHECK_FALSE(run.partial);
   CHECK(run.n_particles == 300);
   CHECK(run.d_mean_m == doctest::Approx(0.005).epsilon(0.02));  // uniform 4.5–5.5 mm
-  CHECK(snapshots == 6);  // t = 0, 0.2, …, 1.0
+  // t = 0, 0.2, … up to the run's end (the duration, or rest: the snapshots end there).
+  CHECK(snapshots == 1 + static_cast<std::size_t>(std::floor(run.t_end_s / 0.2 + 1e-9)));
   const auto& f = run.record.force;
   CHECK(f.t_s.size() == 1000);
   CHECK(f.t_s.front() == doctest::Approx(0.001));
@@ -190,6 +191,38 @@ TEST_CASE("a tiny scenario runs: the load cells see the deposit, the probe the f
   // Bit-identical on a second run with the same seed and on 2 threads.
   const auto again = data::run_scenario(s, 3, 2);
   CHECK(again.record.force.total_N == f.total_N);
+}
+
+TEST_CASE("a run whose deposit comes to rest stops there and holds its records: the run to the end agrees") {
+  const auto held = data::run_scenario(data::parse_scenario(tiny_text(), "tiny.toml"), 3, 1);
+  const auto full = data::run_scenario(data::parse_scenario(edited("settle_max_time_s = 2.0", "settle_max_time_s = 2.0\nstop_at_rest = false"),
+                                                            "tiny.toml"),
+                                       3, 1);
+  REQUIRE(held.rest_from_s.has_value());
+  CHECK_FALSE(full.rest_from_s.has_value());
+  CHECK_FALSE(held.partial);
+  CHECK(*held.rest_from_s < 1.0 - 0.05);
+  CHECK(held.t_end_s == doctest::Approx(*held.rest_from_s));
+  CHECK(held.flow_steps < full.flow_steps);
+  const auto& h = held.record.force;
+  const auto& f = full.record.force;
+  REQUIRE(h.t_s.size() == f.t_s.size());
+  CHECK(h.t_s.back() == doctest::Approx(1.0));
+  // Identical up to rest, constant after it, and the late load the same to 0.1 %.
+  std::size_t at_rest = 0;
+  while (h.t_s[at_rest] < *held.rest_from_s - 1e-9) ++at_rest;
+  for (std::size_t i = 0; i < at_rest; ++i) REQUIRE(h.total_N[i] == f.total_N[i]);
+  for (std::size_t i = at_rest + 2; i < h.t_s.size(); ++i) REQUIRE(h.total_N[i] == h.total_N[at_rest + 1]);
+  design::SummaryOptions options;
+  options.late_window_s = 0.1;
+  const auto sh = design::summarize(held.record, options), sf = design::summarize(full.record, options);
+  CHECK(sh.F_late_N == doctest::Approx(sf.F_late_N).epsilon(1e-3));
+  CHECK(*held.record.h_deposit_m == doctest::Approx(*full.record.h_deposit_m).epsilon(1e-3));
+  CHECK(*held.record.m_retained_kg == *full.record.m_retained_kg);
+  for (std::size_t k = 0; k < held.record.probes.size(); ++k) {
+    CHECK(held.record.probes[k].t_s.size() == full.record.probes[k].t_s.size());
+    CHECK(held.record.probes[k].h_flow_m.size() == held.record.probes[k].t_s.size());
+  }
 }
 
 TEST_CASE("an interrupted run stops at the next slice and says partial") {

@@ -60,6 +60,9 @@ struct Scenario {
   double neighbor_skin_m = 0.0;
   double max_overlap_fraction = 0.4;
   engine::SettleSpec settle;
+  // Stop when the deposit is at rest and hold the records at their values to duration_s
+  // (scenario_run.cpp says when a run is at rest).
+  bool stop_at_rest = true;
 
   // [gravity] and [flume]
   double g_mps2 = 9.81;

@@ -28,6 +28,10 @@ struct RunResult {
   design::RunRecord record;
   bool partial = false;          // stopped before duration_s
   double t_end_s = 0.0;          // simulated time reached after the gate opened
+  // When the run stopped at rest (Scenario::stop_at_rest): the time rest was confirmed; the
+  // records from there to duration_s hold the values at rest.
+  std::optional<double> rest_from_s;
+  double rest_window_s = 0.0;  // the window over which rest was judged
   double settle_time_s = 0.0;
   std::uint64_t settle_steps = 0, flow_steps = 0;
   double dt_s = 0.0;
