@@ -45,8 +45,8 @@ namespace {
 
 // A deposit at rest records nothing new, and its steps are the dearest of a run (every grain in
 // contact: flume-A's last 0.6 s, at rest, took a third of its wall time). The run is at rest when,
-// after the flow has moved (kinetic energy above 100 times the settling threshold, so the settled
-// bed at the gate's opening is not rest), the kinetic energy, translational and rotational, stays
+// after the flow has moved (kinetic energy above 100 times the settling threshold after the gate
+// opened, so the settled bed at the gate's opening is not rest), the kinetic energy, translational and rotational, stays
 // below the settling threshold (SCENARIO.md §5.2's criterion of rest) at every settling check over
 // rest_checks checks, and the barrier's force along the flume agrees between the two halves of that
 // window to steady_fraction of its value (flume-A at rest: the force's 1 ms samples scatter by
@@ -59,7 +59,7 @@ class RestWatch {
 
   RestWatch(const Scenario& sc, const engine::Simulation& sim, Vec3 t_barrier)
       : sim_(sim), barrier_(sim.wall("barrier")), t_barrier_(t_barrier), threshold_J_(sc.settle.kinetic_energy_J),
-        check_s_(sc.settle.check_interval_s) {}
+        check_s_(sc.settle.check_interval_s), gate_open_s_(sc.gate_open_s) {}
 
   double window_s() const { return rest_checks * check_s_; }
 
@@ -68,7 +68,7 @@ class RestWatch {
     if (sim_.time_s() + 1e-9 < next_check_s_) return false;
     next_check_s_ = sim_.time_s() + check_s_;
     const double e = sim_.kinetic_energy_J() + sim_.rotational_energy_J();
-    moved_ = moved_ || e > 100.0 * threshold_J_;
+    moved_ = moved_ || (e > 100.0 * threshold_J_ && sim_.time_s() > gate_open_s_);
     quiet_checks_ = moved_ && e < threshold_J_ ? quiet_checks_ + 1 : 0;
     return quiet_checks_ >= rest_checks && force_steady();
   }
@@ -92,7 +92,7 @@ class RestWatch {
   const engine::Simulation& sim_;
   engine::WallId barrier_;
   Vec3 t_barrier_;
-  double threshold_J_, check_s_;
+  double threshold_J_, check_s_, gate_open_s_;
   double next_check_s_ = 0.0;
   bool moved_ = false;
   int quiet_checks_ = 0;
