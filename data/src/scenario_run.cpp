@@ -1,5 +1,6 @@
 #include <rampart/data/scenario_run.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -46,11 +47,11 @@ namespace {
 // A deposit at rest records nothing new, and its steps are the dearest of a run (every grain in
 // contact: flume-A's last 0.6 s, at rest, took a third of its wall time). The run is at rest when,
 // after the flow has moved (kinetic energy above 100 times the settling threshold after the gate
-// opened, so the settled bed at the gate's opening is not rest), the kinetic energy, translational and rotational, stays
-// below the settling threshold (SCENARIO.md §5.2's criterion of rest) at every settling check over
-// rest_checks checks, and the barrier's force along the flume agrees between the two halves of that
-// window to steady_fraction of its value (flume-A at rest: the force's 1 ms samples scatter by
-// 0.013 %; its seeds' late force by 2 %).
+// opened, so the settled bed at the gate's opening is not rest), the kinetic energy, translational
+// and rotational, stays below the settling threshold (SCENARIO.md §5.2's criterion of rest) at
+// rest_checks settling checks in a row, and the barrier's force along the flume agrees between the
+// two halves of that window to steady_fraction of its value (flume-A at rest: the force's 1 ms
+// samples scatter by 0.013 %; its seeds' late force by 2 %).
 class RestWatch {
  public:
   static constexpr int rest_checks = 5;
