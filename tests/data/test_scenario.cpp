@@ -128,6 +128,8 @@ TEST_CASE("a flume of two stretches: global gravity, an inclined rectangle per s
 TEST_CASE("scenario errors name the file, the line, the key, the value and what is allowed") {
   CHECK(error_of(edited("late_window_s = 0.1", "late_window = 0.1")) ==
         doctest::Contains("s.toml:52: output.late_window: unknown key; allowed in [output]:"));
+  CHECK(error_of(edited("settle_max_time_s = 2.0", "settle_max_time_s = 2.0\nstop_at_rest = 1")) ==
+        doctest::Contains("s.toml:12: run.stop_at_rest: must be true or false"));
   CHECK(error_of(edited("count = 300", "count = -3")) == doctest::Contains("s.toml:34: material.count -3: allowed: a whole number >= 1"));
   CHECK(error_of(edited("count = 300", "mass_kg = 1.0\ncount = 300")) == doctest::Contains("give either count or mass_kg, not both"));
   CHECK(error_of(edited("width_m = 0.04", "")) == doctest::Contains("s.toml:16: [flume]: missing required key flume.width_m"));
