@@ -3,7 +3,8 @@
 // settled packing), each on 1 and 2 threads; (c) the cost per particle-step from 2 000 to
 // 200 000 particles; and the peak memory per particle. A benchmark, not a test.
 //
-//   bench_engine [all|bed|flume|scaling] [--flume-steps N] [--threads N]  (N: only that thread count)
+//   bench_engine [all|bed|flume|scaling] [--flume-steps N] [--threads N] [--skin M]
+//   (--threads N: only that thread count; --skin M: the neighbour skin of the bed and the flume, m)
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -94,9 +95,12 @@ int main(int argc, char** argv) {
   std::string what = "all";
   std::uint64_t flume_steps = 62500;
   std::vector<int> thread_counts{1, 2};
+  double skin_m = 0.0015;  // flume-A's (SCENARIO.md §7)
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--flume-steps") && i + 1 < argc) {
       flume_steps = std::stoull(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--skin") && i + 1 < argc) {
+      skin_m = std::stod(argv[++i]);
     } else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
       thread_counts = {std::stoi(argv[++i])};
     } else {
@@ -105,7 +109,7 @@ int main(int argc, char** argv) {
   }
   if (what == "all" || what == "bed") {
     for (int threads : thread_counts) {
-      auto sim = poured_bed(10000, threads);
+      auto sim = poured_bed(10000, threads, skin_m);
       const auto t0 = std::chrono::steady_clock::now();
       sim.step(2500);
       report("settled-bed-10k", threads, sim.particles().size(), 2500, seconds_since(t0));
@@ -114,7 +118,9 @@ int main(int argc, char** argv) {
   if (what == "all" || what == "flume") {
     for (int threads : thread_counts) {
       // The embedded scenario flume-a-peer-packing: SCENARIO.md from the peer's settled packing.
-      auto sim = Simulation::create(data::build_simulation_spec(data::load_scenario("flume-a-peer-packing"), 1, threads));
+      auto spec = data::build_simulation_spec(data::load_scenario("flume-a-peer-packing"), 1, threads);
+      spec.neighbor_skin_m = skin_m;
+      auto sim = Simulation::create(spec);
       const auto t0 = std::chrono::steady_clock::now();
       sim.step(flume_steps);
       const double wall = seconds_since(t0);
