@@ -48,13 +48,19 @@ namespace {
 // contact: flume-A's last 0.6 s, at rest, took a third of its wall time). The run is at rest when,
 // after the flow has moved (kinetic energy above 100 times the settling threshold after the gate
 // opened, so the settled bed at the gate's opening is not rest), the kinetic energy, translational
-// and rotational, stays below the settling threshold (SCENARIO.md §5.2's criterion of rest) at
-// rest_checks settling checks in a row, and the barrier's force along the flume agrees between the
-// two halves of that window to steady_fraction of its value (flume-A at rest: the force's 1 ms
-// samples scatter by 0.013 %; its seeds' late force by 2 %).
+// and rotational, stays below rest_energy_factor times the settling threshold at rest_checks
+// settling checks in a row, and the barrier's force along the flume agrees between the two halves
+// of that window to steady_fraction of its value (flume-A at rest: the force's 1 ms samples
+// scatter by 0.013 %; its seeds' late force by 2 %). Why ten times the threshold and not the
+// threshold itself (SCENARIO.md §5.2's criterion of a settled bed): on flume-A, four of six runs
+// (seeds 3 and 6, basal friction 0.25, sjkr cohesion 25 000 J/m³) never got below 1e-6 J in their
+// 2.5 s — a few grains rocking on the deposit's surface — and ran to the end; below 1e-5 J the
+// six rest at 1.69–2.45 s and the held late force is within 0.024 % of the runs' to the end
+// (docs/scenarios.md).
 class RestWatch {
  public:
   static constexpr int rest_checks = 5;
+  static constexpr double rest_energy_factor = 10.0;
   static constexpr double steady_fraction = 1e-3;
   static constexpr double steady_floor_N = 1e-6;  // a barrier the flow never loaded is steady at 0
 
@@ -63,6 +69,7 @@ class RestWatch {
         check_s_(sc.settle.check_interval_s), gate_open_s_(sc.gate_open_s) {}
 
   double window_s() const { return rest_checks * check_s_; }
+  double energy_J() const { return rest_energy_factor * threshold_J_; }
 
   // Called after each slice of the flow; checks at every settling interval.
   bool at_rest() {
@@ -70,7 +77,7 @@ class RestWatch {
     next_check_s_ = sim_.time_s() + check_s_;
     const double e = sim_.kinetic_energy_J() + sim_.rotational_energy_J();
     moved_ = moved_ || (e > 100.0 * threshold_J_ && sim_.time_s() > gate_open_s_);
-    quiet_checks_ = moved_ && e < threshold_J_ ? quiet_checks_ + 1 : 0;
+    quiet_checks_ = moved_ && e < energy_J() ? quiet_checks_ + 1 : 0;
     return quiet_checks_ >= rest_checks && force_steady();
   }
 
@@ -202,6 +209,7 @@ RunResult run_scenario(const Scenario& sc, std::uint64_t seed, int threads, cons
     if (sc.stop_at_rest && rest.at_rest()) {
       out.rest_from_s = sim.time_s();
       out.rest_window_s = rest.window_s();
+      out.rest_energy_J = rest.energy_J();
       break;
     }
   }

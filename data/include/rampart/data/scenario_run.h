@@ -32,6 +32,7 @@ struct RunResult {
   // records from there to duration_s hold the values at rest.
   std::optional<double> rest_from_s;
   double rest_window_s = 0.0;  // the window over which rest was judged
+  double rest_energy_J = 0.0;  // the kinetic energy the run stayed below over that window
   double settle_time_s = 0.0;
   std::uint64_t settle_steps = 0, flow_steps = 0;
   double dt_s = 0.0;
