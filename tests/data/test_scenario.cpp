@@ -196,7 +196,8 @@ TEST_CASE("a tiny scenario runs: the load cells see the deposit, the probe the f
 }
 
 TEST_CASE("a run whose deposit comes to rest stops there and holds its records: the run to the end agrees") {
-  const auto held = data::run_scenario(data::parse_scenario(tiny_text(), "tiny.toml"), 3, 1);
+  const auto tiny = data::parse_scenario(tiny_text(), "tiny.toml");
+  const auto held = data::run_scenario(tiny, 3, 1);
   const auto full = data::run_scenario(data::parse_scenario(edited("settle_max_time_s = 2.0", "settle_max_time_s = 2.0\nstop_at_rest = false"),
                                                             "tiny.toml"),
                                        3, 1);
@@ -205,6 +206,9 @@ TEST_CASE("a run whose deposit comes to rest stops there and holds its records: 
   CHECK_FALSE(held.partial);
   CHECK(*held.rest_from_s < 1.0 - 0.05);
   CHECK(held.t_end_s == doctest::Approx(*held.rest_from_s));
+  // Rest is judged at ten times the settling threshold (docs/scenarios.md), over five checks.
+  CHECK(held.rest_energy_J == doctest::Approx(10.0 * tiny.settle.kinetic_energy_J));
+  CHECK(held.rest_window_s == doctest::Approx(5.0 * tiny.settle.check_interval_s));
   CHECK(held.flow_steps < full.flow_steps);
   const auto& h = held.record.force;
   const auto& f = full.record.force;
