@@ -103,7 +103,7 @@ ordered_json simulation_summary_json(const data::Scenario& sc, const data::RunRe
   j["files"] = ordered_json::array();
   j["notes"] = s.notes;
   if (run.rest_from_s) {
-    j["notes"].push_back(fmt::format("at rest from t = {:.4g} s (kinetic energy below {:.3g} J over {} s, barrier force steady): the run "
+    j["notes"].push_back(fmt::format("at rest from t = {:.4g} s (kinetic energy below {:.3g} J over {:.3g} s, barrier force steady): the run "
                                      "stopped there and the records to {} s hold the values at rest ([run] stop_at_rest)",
                                      *run.rest_from_s, run.rest_energy_J, run.rest_window_s, sc.duration_s));
   }
