@@ -61,6 +61,7 @@ class RestWatch {
  public:
   static constexpr int rest_checks = 5;
   static constexpr double rest_energy_factor = 10.0;
+  static constexpr double moved_energy_factor = 100.0;
   static constexpr double steady_fraction = 1e-3;
   static constexpr double steady_floor_N = 1e-6;  // a barrier the flow never loaded is steady at 0
 
@@ -76,7 +77,7 @@ class RestWatch {
     if (sim_.time_s() + 1e-9 < next_check_s_) return false;
     next_check_s_ = sim_.time_s() + check_s_;
     const double e = sim_.kinetic_energy_J() + sim_.rotational_energy_J();
-    moved_ = moved_ || (e > 100.0 * threshold_J_ && sim_.time_s() > gate_open_s_);
+    moved_ = moved_ || (e > moved_energy_factor * threshold_J_ && sim_.time_s() > gate_open_s_);
     quiet_checks_ = moved_ && e < energy_J() ? quiet_checks_ + 1 : 0;
     return quiet_checks_ >= rest_checks && force_steady();
   }
