@@ -37,7 +37,8 @@ first = d["candidates"][0]["mechanism"] if d["candidates"] else "-"
 sel = d.get("selected")
 fit = "-"
 if sel:
-    fit = "; ".join(f"{k} {v['value']:.4g} ({v['interval'][0]:.4g}–{v['interval'][1]:.4g})"
+    num = lambda x: "?" if x is None else f"{x:.4g}"  # JSON null: no bound found
+    fit = "; ".join(f"{k} {num(v['value'])} ({num(v['interval'][0])}–{num(v['interval'][1])})"
                     for k, v in sel["parameters"].items())
 imp = d.get("improvement")
 print(f"concealed {effect}: verdict {d['verdict']}, ranked first {first}, fitted {fit}, "
