@@ -52,7 +52,10 @@ Recording read_recording(const RecordingFiles& files, int expected_cells, double
     const std::string& h = t.header()[c];
     if (c == tc) continue;
     if (!design::scaling_for_column(h)) {
-      throw InputError(fmt::format("{}: column '{}' carries no unit suffix; allowed: t_s, F_total_N, F_cell<k>_N", t.where_header(c), h));
+      // A lab file in kN reads as "no unit" to the suffix table (SI base units only); say so.
+      throw InputError(fmt::format("{}: column '{}' carries no unit suffix Rampart reads; allowed: t_s, F_total_N, F_cell<k>_N "
+                                   "(forces in N: convert kN records first)",
+                                   t.where_header(c), h));
     }
     if (h == "F_total_N") {
       total = c;
