@@ -22,6 +22,9 @@ namespace rampart::data {
 
 namespace {
 
+// " J/m^3" after a number in a sentence; nothing for a dimensionless parameter (unit "-").
+std::string unit_text(const std::string& unit) { return unit == "-" || unit.empty() ? std::string() : " " + unit; }
+
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 // No feature left out of the fit's χ² (the jackknife leaves one out at a time).
 constexpr std::size_t none_left_out = std::numeric_limits<std::size_t>::max();
@@ -1074,8 +1077,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     if (se > negligible_sd) {
       widen(se);
       out.notes.push_back(fmt::format("jackknife over {} features and the force history: leaving one out moves the fitted value by a "
-                                      "standard error of {:.3g} {}, added in quadrature to the Δχ² interval",
-                                      theta.size() - 1, se, best.unit));
+                                      "standard error of {:.3g}{}, added in quadrature to the Δχ² interval",
+                                      theta.size() - 1, se, unit_text(best.unit)));
     }
   }
   // The values run carry their own seeds' noise, which the Δχ² interval does not see: two
@@ -1110,8 +1113,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     if (sd > negligible_sd) {
       widen(sd);
       out.notes.push_back(fmt::format("bootstrap over the runs' seeds ({} redraws of every value run): the fitted value scatters by "
-                                      "{:.3g} {} (s.d.), added in quadrature to the interval",
-                                      draws, sd, best.unit));
+                                      "{:.3g}{} (s.d.), added in quadrature to the interval",
+                                      draws, sd, unit_text(best.unit)));
     }
   }
   // An evaluated value within a quarter of the interval of the minimum is as good a fit as the
@@ -1173,8 +1176,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     if (spread.sd > negligible_sd) {
       widen(spread.sd);
       out.notes.push_back(fmt::format("the recording's own draw: each of the {} verification runs fitted as if it were the recording "
-                                      "gives values from {:.4g} to {:.4g} (s.d. {:.3g} {}), added in quadrature to the interval",
-                                      theta.size(), spread.min, spread.max, spread.sd, best.unit));
+                                      "gives values from {:.4g} to {:.4g} (s.d. {:.3g}{}), added in quadrature to the interval",
+                                      theta.size(), spread.min, spread.max, spread.sd, unit_text(best.unit)));
     }
   }
   // The band's scatter was measured at the scenario's own value; where the fit lands the chaos can
@@ -1224,8 +1227,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     const auto st_after = design::feature_stats(after_features);
     out.after = design::compare_features(rec_features, st_after, sens, o.z_threshold);
   }
-  const std::string fitted = fmt::format("Fitted: {} = {:.4g} {} (interval {:.4g}–{:.4g}; the scenario had {:.4g})", best.parameter,
-                                         sel.value, best.unit, sel.lo, sel.hi, best.nominal);
+  const std::string fitted = fmt::format("Fitted: {} = {:.4g}{} (interval {:.4g}–{:.4g}; the scenario had {:.4g})", best.parameter,
+                                         sel.value, unit_text(best.unit), sel.lo, sel.hi, best.nominal);
   const std::string what = fmt::format("What was left out: {} ({}), ranked first of {} candidates (Δχ² = {:.3g} against doing nothing)",
                                        best.name, best.what, out.candidates.size(), cand.delta_chi2);
   if (o.quick || after_totals.empty()) {
