@@ -102,7 +102,15 @@ int run_report(const ReportOptions& o) {
   } catch (const std::exception& e) {
     throw InputError(fmt::format("RESULT {}: not JSON: {}", o.result, e.what()));
   }
-  write_report_and_say(j, o.out, o.lambda, true, std::filesystem::path(o.result).parent_path(), &o);
+  try {
+    write_report_and_say(j, o.out, o.lambda, true, std::filesystem::path(o.result).parent_path(), &o);
+  } catch (const nlohmann::json::exception& e) {
+    // A hand-edited or truncated result: name the file and the key, not the JSON library.
+    std::string what = e.what();
+    if (const auto k = what.find("] "); k != std::string::npos) what = what.substr(k + 2);
+    throw InputError(fmt::format("RESULT {}: not a complete '{}' result: {}; allowed: a result JSON as Rampart wrote it", o.result,
+                                 j.value("kind", std::string()), what));
+  }
   return ok;
 }
 
