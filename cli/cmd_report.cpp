@@ -108,8 +108,9 @@ int run_report(const ReportOptions& o) {
     // A hand-edited or truncated result: name the file and the key, not the JSON library.
     std::string what = e.what();
     if (const auto k = what.find("] "); k != std::string::npos) what = what.substr(k + 2);
-    throw InputError(fmt::format("RESULT {}: not a complete '{}' result: {}; allowed: a result JSON as Rampart wrote it", o.result,
-                                 j.value("kind", std::string()), what));
+    const auto kind = j.contains("kind") && j["kind"].is_string() ? j["kind"].get<std::string>() : std::string("?");
+    throw InputError(
+        fmt::format("RESULT {}: not a complete '{}' result: {}; allowed: a result JSON as Rampart wrote it", o.result, kind, what));
   }
   return ok;
 }
