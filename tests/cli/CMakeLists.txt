@@ -241,7 +241,7 @@ set_tests_properties(cli:report-diagnosis PROPERTIES DEPENDS cli:diagnose-concea
 # The fitted value's interval counts the recording's own draw: the verification runs, each fitted as the recording.
 add_test(NAME cli:diagnose-interval-recording-draw
   COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
-          "-DREGEX=the recording's own draw: each of the 5 verification runs fitted as if it were the recording gives values from [0-9.]+ to [0-9.]+ \\(s.d. [0-9.e-]+ -\\)"
+          "-DREGEX=the recording's own draw: each of the 5 verification runs fitted as if it were the recording gives values from [0-9.]+ to [0-9.]+ \\(s.d. [0-9.e-]+\\), added"
           "-DWORK=${work}" -P ${run})
 set_tests_properties(cli:diagnose-interval-recording-draw PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
 # The quick diagnosis of the same recording finds the ensemble and signature runs of the full
