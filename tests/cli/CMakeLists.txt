@@ -26,6 +26,8 @@ rampart_cli_test(report-bad-extension 2 "--out r.txt: allowed: a path ending in 
 rampart_cli_test(report-missing-result 3 "RESULT nope.json: cannot read the file" ARGS report nope.json --out r.pdf)
 rampart_cli_test(report-incomplete-result 2 "result-incomplete-design.json: not a complete 'design' result: key 'case' not found"
   ABSENT r-incomplete.pdf ARGS report ${PROJECT_SOURCE_DIR}/tests/cli/result-incomplete-design.json --out r-incomplete.pdf)
+rampart_cli_test(report-kind-not-text 2 "result-kind-number.json: not a complete '\\?' result: type must be string, but is number"
+  ABSENT r-kind.pdf ARGS report ${PROJECT_SOURCE_DIR}/tests/cli/result-kind-number.json --out r-kind.pdf)
 rampart_cli_test(report-lambda-without-report 2 "--lambda: only with --report" ARGS hand-check --case innsbruck-steel-30 --lambda 40)
 rampart_cli_test(hand-check-json 0 "\"Fr\": 14.58[0-9]*,.*\"fr_definition\": \"plain\".*\"alpha\": 0.677[0-9]*,.*\"alpha_model\": \"froude\".*\"K\": 0.5,.*\"K_convention\": \"onr\".*\"F_peak_N\": 209.9.*\"M_peak_Nm\".*\"F_stat_N\": 164.8.*\"M_stat_Nm\".*\"partial_factor\": 1.0.*\"governing_force\": \"dynamic\".*\"governing_moment\": \"static\".*\"F_design_N\": 209.9.*\"M_design_Nm\".*\"warnings\": \\[\\]"
   ARGS hand-check ${innsbruck} --alpha froude --K onr --json)
