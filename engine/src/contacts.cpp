@@ -36,10 +36,10 @@ void Simulation::State::compute_forces() {
   const std::uint32_t *const pair_off_ = pair_off.data(), *const pair_j_ = pair_j.data();
   std::uint8_t* const active = pair_active.data();
   double* const history = pair_history.data();
-  double max_overlap = 0.0;
+  double max_overlap = 0.0, strain = 0.0;
   std::size_t pair_contacts = 0, wall_contacts = 0;
 
-#pragma omp parallel num_threads(threads) reduction(max : max_overlap) reduction(+ : pair_contacts)
+#pragma omp parallel num_threads(threads) reduction(max : max_overlap) reduction(+ : pair_contacts, strain)
   {
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
     ContactBatch& b = *batches[thread];
@@ -92,6 +92,7 @@ void Simulation::State::compute_forces() {
         const double nx = b.nx[e], ny = b.ny[e], nz = b.nz[e];
         const double ftx = b.ftx[e], fty = b.fty[e], ftz = b.ftz[e];
         const double fx = b.fn[e] * nx + ftx, fy = b.fn[e] * ny + fty, fz = b.fn[e] * nz + ftz;
+        strain += std::max(0.0, b.fn[e]) * b.delta[e];
         // Torque of the tangential force about i's centre: (−a_i·n) × F_t.
         const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
         p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
@@ -172,7 +173,7 @@ void Simulation::State::compute_forces() {
   }
   const std::size_t particle_blocks = (n + block_size - 1) / block_size;
   wall_partials.assign(particle_blocks * partial_stride, 0.0);
-#pragma omp parallel num_threads(threads) reduction(max : max_overlap) reduction(+ : wall_contacts)
+#pragma omp parallel num_threads(threads) reduction(max : max_overlap) reduction(+ : wall_contacts, strain)
   {
     ContactBatch& b = *batches[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 1)
@@ -258,6 +259,7 @@ void Simulation::State::compute_forces() {
           const std::size_t i = particle_of[e];
           const double nx = b.nx[e], ny = b.ny[e], nz = b.nz[e];
           const double fx = b.fn[e] * nx + b.ftx[e], fy = b.fn[e] * ny + b.fty[e], fz = b.fn[e] * nz + b.ftz[e];
+          strain += std::max(0.0, b.fn[e]) * b.delta[e];
           p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
           const double cx = ny * b.ftz[e] - nz * b.fty[e], cy = nz * b.ftx[e] - nx * b.ftz[e],
                        cz = nx * b.fty[e] - ny * b.ftx[e];
@@ -285,6 +287,7 @@ void Simulation::State::compute_forces() {
     }
   }
   stats.max_overlap_fraction = max_overlap;
+  stats.strain_energy_bound_J = strain;
   stats.pair_contacts = pair_contacts;
   stats.wall_contacts = wall_contacts;
   stats.pair_slots = pair_j.size();

@@ -440,7 +440,7 @@ Simulation Simulation::create(const SimulationSpec& spec, const LawRegistry& reg
     w.window_moment = {};
   }
   Simulation sim(std::move(s));
-  sim.s_->energy_ref = sim.kinetic_energy_J() + sim.rotational_energy_J();
+  sim.s_->energy_ref = sim.kinetic_energy_J() + sim.rotational_energy_J() + sim.s_->stats.strain_energy_bound_J;
   sim.s_->potential_ref = sim.potential_energy_J();
   return sim;
 }
@@ -503,7 +503,8 @@ void Simulation::step(std::uint64_t n_steps) {
                                                    s.stats.max_overlap_fraction, s.spec.max_overlap_fraction)));
     }
     // Energy may not grow without input: the kinetic energy cannot exceed twice what the start
-    // plus the work of gravity could supply (walls are fixed and do no work).
+    // (its motion and its contacts' strain) plus the work of gravity could supply (walls are
+    // fixed and do no work).
     if (s.steps % 500 == 0) {
       const double ke = kinetic_energy_J() + rotational_energy_J();
       const double supplied = s.energy_ref + std::max(0.0, s.potential_ref - potential_energy_J());
@@ -515,7 +516,7 @@ void Simulation::step(std::uint64_t n_steps) {
       scale *= norm(s.g) * 1e-6;
       if (ke > 2.0 * supplied + scale) {
         throw PhysicsError(s.instability(fmt::format(
-            "the kinetic energy grew to {:.4g} J with only {:.4g} J supplied (start plus the work of gravity)", ke, supplied)));
+            "the kinetic energy grew to {:.4g} J with only {:.4g} J supplied (the start's motion and contact strain plus the work of gravity)", ke, supplied)));
       }
     }
     // Records.
@@ -584,7 +585,10 @@ double Simulation::settle(const std::function<bool(double t_s)>& on_check) {
   for (auto& pr : s.probes) pr.samples.clear();
   s.t = 0.0;
   s.steps = 0;
-  s.energy_ref = kinetic_energy_J() + rotational_energy_J();
+  // The settled pile's contacts hold strain energy that the gate's removal sets free (a
+  // polydisperse pile w = ±60 % released about as much again as gravity's work in its first
+  // 8 ms and was stopped as unstable): it counts as supplied.
+  s.energy_ref = kinetic_energy_J() + rotational_energy_J() + s.stats.strain_energy_bound_J;
   s.potential_ref = potential_energy_J();
   return settle_time;
 }

@@ -230,6 +230,24 @@ TEST_CASE("bad parameters are rejected before any step runs, naming law, paramet
   CHECK(error_of(bad).find("radius -0.001 m") != std::string::npos);
 }
 
+TEST_CASE("a contact's stored strain set free is supplied energy, not an instability") {
+  // A sphere pressed 0.1 R into the base without gravity: Hertz stores U = 2/5·F·δ, which the
+  // release turns into motion. Counted as supplied (the bound F·δ), the run goes on; before, the
+  // check saw kinetic energy from nothing and stopped it at step 500.
+  const double delta = 0.1 * R;
+  auto spec = single_sphere({0, 0, R - delta}, {0, 0, 0}, {0, 0, 0}, hertz_laws(0.9, 0.4), 1e-6);
+  auto sim = Simulation::create(spec);
+  const double bound = sim.last_step().strain_energy_bound_J;
+  const double e_star = E / (2.0 * (1.0 - nu * nu));  // sphere on a wall of the same material
+  const double f_n = 4.0 / 3.0 * e_star * std::sqrt(R) * std::pow(delta, 1.5);
+  CHECK(bound == doctest::Approx(f_n * delta).epsilon(1e-9));
+  CHECK_NOTHROW(sim.step(2000));
+  const double ke = 0.5 * rho * 4.0 / 3.0 * std::numbers::pi * R * R * R * sim.particles().vz[0] * sim.particles().vz[0];
+  CHECK(sim.particles().vz[0] > 0.0);  // pushed off the base
+  CHECK(ke <= 0.4 * bound * (1.0 + 1e-6));  // at most the Hertz strain energy, 2/5 of the bound
+  CHECK(ke > 0.2 * bound);                  // most of it (restitution 0.9)
+}
+
 TEST_CASE("an unstable run stops with the cause and a suggested time step") {
   auto spec = single_sphere({0, 0, R + 1e-4}, {0, 0, -3}, {0, 0, 0}, hertz_laws(0.5, 0.4), 2e-3);
   auto sim = Simulation::create(spec);

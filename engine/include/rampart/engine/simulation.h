@@ -39,6 +39,9 @@ struct ProbeSample {
 
 struct StepStats {
   double max_overlap_fraction = 0.0;
+  // Σ max(0, F_n)·δ over the contacts, J: at least the elastic energy they store (∫F dδ ≤ F·δ for
+  // a normal force that grows with the overlap — Hertz stores 2/5 of it, a linear spring 1/2).
+  double strain_energy_bound_J = 0.0;
   std::size_t pair_contacts = 0;
   std::size_t wall_contacts = 0;
   std::size_t pair_slots = 0;        // pairs in the neighbour list (within the skin)
