@@ -35,6 +35,8 @@ std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
   add_optional(*sub, "--seeds", o->seeds, "Seeds of the noise-band ensemble and of the verification (default 5)");
   add_optional(*sub, "--max-seeds", o->max_seeds, "Most ensemble seeds when a feature lies beyond 3σ but inside the gate of the seeds "
                                                   "run: the band is extended by --seeds at a time (default 15; = --seeds: never)");
+  add_optional(*sub, "--signature-seeds", o->signature_seeds, "Seeds of each candidate's probe run (default 1); each adds a run per "
+                                                              "candidate and steadies its signature by √seeds");
   add_optional(*sub, "--mechanisms", o->mechanisms, "Comma-separated candidates (default all): rolling_resistance, sidewall_friction, …");
   add_optional(*sub, "--run-cache", o->run_cache, "Folder of finished runs shared between diagnoses of one scenario (reused only by the "
                                                   "same build)");
@@ -64,6 +66,9 @@ int run_diagnose(const DiagnoseOptions& o) {
   if (o.max_seeds) {
     opts.ensemble_max_seeds = static_cast<int>(data::check_whole(*o.max_seeds, opts.ensemble_seeds, 100, "--max-seeds",
                                                                  " (at least --seeds)"));
+  }
+  if (o.signature_seeds) {
+    opts.signature_seeds = static_cast<int>(data::check_whole(*o.signature_seeds, 1, 20, "--signature-seeds", ""));
   }
   if (o.budget_runs) {
     opts.budget_runs = static_cast<int>(data::check_whole(*o.budget_runs, 1, std::nullopt, "--budget-runs"));

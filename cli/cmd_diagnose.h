@@ -12,6 +12,7 @@ struct DiagnoseOptions {
   std::optional<std::string> probe, observed, out, mechanisms, run_cache;
   std::optional<double> budget_runs, seeds;
   std::optional<double> max_seeds;
+  std::optional<double> signature_seeds;
   int threads = 0;
   bool quick = false;
   bool quiet = false;
