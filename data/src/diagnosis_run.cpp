@@ -704,25 +704,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // 2. Signatures: each mechanism at its probe value (both sides of the scenario's value for a
   // parameter it already has), against the ensemble's mean. Not against the ensemble run of the
   // same seed: a candidate acts from insertion on, so the settled packings already differ and the
-  // flows decorrelate — on flume-A a probe seed minus its nominal twin scatters as much as, or up
-  // to twice as much as, a probe seed minus the 15-seed mean (docs/diagnosis.md), so pairing only
-  // added the twin's own scatter to every signature.
+  // flows decorrelate — on flume-A a seed minus its nominal twin scattered more than a seed minus
+  // the 15-seed mean in 55 of 70 cases, by a variance ratio of 1.5 (docs/diagnosis.md): the
+  // pairing only added the twin's own scatter to every signature.
   run.phase = "signatures";
   std::vector<double> dz, sigma;
   for (const auto& d : out.before) dz.push_back(d.z), sigma.push_back(d.sigma);
-  // Each signature's own variance in units of σ²: its probe seeds' scatter (taken as the
-  // ensemble's; one or two seeds cannot measure their own) over signature_seeds, plus the
-  // ensemble mean's. The screening fit weighs features by it (fit_signature).
-  std::vector<double> signature_var(dz.size(), 0.0);
-  for (std::size_t i = 0; i < out.before.size(); ++i) {
-    const auto it = std::find(stats.names.begin(), stats.names.end(), out.before[i].name);
-    if (it == stats.names.end() || !(sigma[i] > 0.0)) continue;
-    const auto k = static_cast<std::size_t>(it - stats.names.begin());
-    const double sd = stats.sd[k];
-    if (std::isfinite(sd) && stats.n[k] > 0) {
-      signature_var[i] = sd * sd * (1.0 / o.signature_seeds + 1.0 / static_cast<double>(stats.n[k])) / (sigma[i] * sigma[i]);
-    }
-  }
   struct Variant {
     std::size_t mechanism;
     double probe;
@@ -757,7 +744,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     // 1.5 steps (the confirmation and the fit explore with runs), and never past the bound.
     const double step = c.probe - c.nominal;
     const double a_max = mech.discrete ? 1.0 : std::min(max_signature_extrapolation, ((step > 0 ? c.hi : c.lo) - c.nominal) / step);
-    c.fit = design::fit_signature(dz, c.signature_z, 0.0, a_max, 1, signature_var);
+    c.fit = design::fit_signature(dz, c.signature_z, 0.0, a_max, 1);
     c.parameter_estimate = c.nominal + c.fit.amplitude * step;
     if (mech.discrete) c.parameter_estimate = c.fit.amplitude >= 0.5 ? c.probe : c.nominal;
     c.delta_chi2 = c.fit.chi2_none - c.fit.chi2;
@@ -1280,7 +1267,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       const auto& mech = lib[order[r]];
       const double step = c.probe - c.nominal;
       const double a_max = mech.discrete ? 1.0 : std::min(max_signature_extrapolation, ((step > 0 ? c.hi : c.lo) - c.nominal) / step);
-      const auto f = design::fit_signature(dz_after, c.signature_z, 0.0, a_max, 1, signature_var);
+      const auto f = design::fit_signature(dz_after, c.signature_z, 0.0, a_max, 1);
       if (mech.discrete && f.amplitude < 0.5) continue;
       if (f.chi2_none - f.chi2 >= 9.0 && (!second || f.aic < second_fit.aic)) second = r, second_fit = f;
     }

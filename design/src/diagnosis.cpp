@@ -377,57 +377,19 @@ std::vector<ResidualWindow> locate_windows(const std::vector<double>& t, const s
   return out;
 }
 
-SignatureFit fit_signature(const std::vector<double>& d, const std::vector<double>& s, double a_min, double a_max, int p,
-                           const std::vector<double>& v) {
+SignatureFit fit_signature(const std::vector<double>& d, const std::vector<double>& s, double a_min, double a_max, int p) {
   SignatureFit f;
-  const std::size_t n = std::min(d.size(), s.size());
-  const auto used = [&](std::size_t i) { return std::isfinite(d[i]) && std::isfinite(s[i]); };
-  const auto var = [&](std::size_t i) { return i < v.size() && std::isfinite(v[i]) ? std::max(0.0, v[i]) : 0.0; };
-  const auto chi2_at = [&](double a) {
-    double c = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (used(i)) c += (d[i] - a * s[i]) * (d[i] - a * s[i]) / (1.0 + a * a * var(i));
-    }
-    return c;
-  };
   double ds = 0.0, ss = 0.0, dd = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (used(i)) ds += d[i] * s[i], ss += s[i] * s[i], dd += d[i] * d[i];
+  for (std::size_t i = 0; i < std::min(d.size(), s.size()); ++i) {
+    if (!std::isfinite(d[i]) || !std::isfinite(s[i])) continue;
+    ds += d[i] * s[i], ss += s[i] * s[i], dd += d[i] * d[i];
   }
   f.chi2_none = dd;
-  f.amplitude = ss > 0.0 ? std::clamp(ds / ss, a_min, a_max) : 0.0;  // exact signature: least squares
-  bool noisy = false;
-  for (std::size_t i = 0; i < n; ++i) noisy = noisy || (used(i) && var(i) > 0.0);
-  if (noisy && ss > 0.0 && a_max > a_min) {
-    // χ²(a) need not be convex: a grid over the bounds, then a golden-section search in the
-    // best cell's neighbours.
-    constexpr int cells = 200;
-    const double h = (a_max - a_min) / cells;
-    int best = 0;
-    double best_chi2 = chi2_at(a_min);
-    for (int k = 1; k <= cells; ++k) {
-      const double c = chi2_at(a_min + k * h);
-      if (c < best_chi2) best_chi2 = c, best = k;
-    }
-    double lo = a_min + std::max(0, best - 1) * h, hi = a_min + std::min(cells, best + 1) * h;
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-    double c1 = chi2_at(x1), c2 = chi2_at(x2);
-    for (int it = 0; it < 60; ++it) {
-      if (c1 < c2) hi = x2, x2 = x1, c2 = c1, x1 = hi - g * (hi - lo), c1 = chi2_at(x1);
-      else lo = x1, x1 = x2, c1 = c2, x2 = lo + g * (hi - lo), c2 = chi2_at(x2);
-    }
-    const double a = 0.5 * (lo + hi);
-    f.amplitude = chi2_at(a) <= best_chi2 ? a : a_min + best * h;
-  }
-  double sw = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (used(i)) sw += s[i] * s[i] / (1.0 + f.amplitude * f.amplitude * var(i));
-  }
-  f.amplitude_sd = sw > 0.0 ? 1.0 / std::sqrt(sw) : std::numeric_limits<double>::infinity();
+  f.amplitude = ss > 0.0 ? std::clamp(ds / ss, a_min, a_max) : 0.0;
+  f.amplitude_sd = ss > 0.0 ? 1.0 / std::sqrt(ss) : std::numeric_limits<double>::infinity();
   f.chi2 = 0.0;
   for (std::size_t i = 0; i < d.size(); ++i) {
-    const double r = (i < n && used(i)) ? (d[i] - f.amplitude * s[i]) / std::sqrt(1.0 + f.amplitude * f.amplitude * var(i)) : nan;
+    const double r = (i < s.size() && std::isfinite(d[i]) && std::isfinite(s[i])) ? d[i] - f.amplitude * s[i] : nan;
     f.residual_z.push_back(r);
     if (std::isfinite(r)) f.chi2 += r * r;
   }

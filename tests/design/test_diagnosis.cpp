@@ -165,28 +165,6 @@ TEST_CASE("RMSE floor, time shift, residual windows and the signature fit") {
   const auto g = design::fit_signature(D, S, 0.0, 1.5);
   CHECK(g.amplitude == 1.5);
   CHECK(g.chi2 == doctest::Approx(0.25 * 5.25));
-  // An exact proportional signature stays exact when it is noisy.
-  const auto h = design::fit_signature(D, S, 0.0, 10.0, 1, {1.0, 1.0, 1.0});
-  CHECK(h.amplitude == doctest::Approx(2.0).epsilon(1e-6));
-  CHECK(h.chi2 == doctest::Approx(0.0).epsilon(1e-9));
-}
-
-TEST_CASE("a noisy signature: a feature the probe seed may have moved by chance weighs less") {
-  // Δ = (3, 0), S = (1, 1). Exact: a = 1.5, χ² = 4.5. With the second feature's signature of
-  // variance 1: χ²(a) = (3 − a)² + a²/(1 + a²), least at a = 2.969, χ² = 0.899 (by hand: the
-  // derivative 2(a − 3) + 2a/(1 + a²)² vanishes there).
-  const std::vector<double> S{1.0, 1.0}, D{3.0, 0.0};
-  const auto exact = design::fit_signature(D, S, 0.0, 5.0);
-  CHECK(exact.amplitude == doctest::Approx(1.5));
-  CHECK(exact.chi2 == doctest::Approx(4.5));
-  const auto noisy = design::fit_signature(D, S, 0.0, 5.0, 1, {0.0, 1.0});
-  CHECK(noisy.amplitude == doctest::Approx(2.969).epsilon(1e-3));
-  CHECK(noisy.chi2 == doctest::Approx(0.8991).epsilon(1e-3));
-  CHECK(noisy.chi2_none == doctest::Approx(9.0));
-  REQUIRE(noisy.residual_z.size() == 2);
-  CHECK(noisy.residual_z[1] == doctest::Approx(-noisy.amplitude / std::sqrt(1.0 + noisy.amplitude * noisy.amplitude)));
-  // Clamped at a bound, the bound is the answer.
-  CHECK(design::fit_signature(D, S, 0.0, 2.0, 1, {0.0, 1.0}).amplitude == doctest::Approx(2.0));
 }
 
 TEST_CASE("the fit's surrogate: features linear between evaluations, the minimum where they meet the recording") {

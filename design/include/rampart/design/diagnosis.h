@@ -117,21 +117,17 @@ struct Channel {
 std::vector<ResidualWindow> locate_windows(const std::vector<double>& t_s, const std::vector<Channel>& channels,
                                            double window_s, double noise_sd_N, double threshold = 3.0);
 
-// A mechanism's signature — how the features move (against the ensemble mean) when it is switched
-// on at a probe value — fitted to the observed deviation: Δ_obs ≈ a·S in units of σ, a ∈ [a_min,
-// a_max] (a = 1: the probe value). chi² of the residual over the significant-or-not features
-// alike, AIC = chi² + 2·(parameters). A signature measured from a few seeds carries their scatter:
-// with its variance v_i (units of σ_i², empty: exact) each residual's variance is 1 + a²·v_i, and
-// χ²(a) = Σ (Δ_i − a·S_i)² / (1 + a²·v_i) is minimised over the bounds (errors in both
-// variables; Press et al., Numerical Recipes 3rd ed. §15.3, for a line through the origin).
-// Without it a feature where one probe seed happened to move — or not — weighs as if measured.
+// A mechanism's signature — how the features move (against the ensemble mean) when it is switched on at a
+// probe value — fitted to the observed deviation: Δ_obs ≈ a·S in units of σ, a ∈ [a_min, a_max]
+// (a = 1: the probe value). chi² of the residual over the significant-or-not features alike,
+// AIC = chi² + 2·(parameters).
 struct SignatureFit {
   double amplitude = 0.0, amplitude_sd = 0.0;
   double chi2 = 0.0, chi2_none = 0.0, aic = 0.0;
-  std::vector<double> residual_z;  // per feature, after the fit, in units of its residual's s.d.
+  std::vector<double> residual_z;  // per feature, after the fit
 };
 SignatureFit fit_signature(const std::vector<double>& deviation_z, const std::vector<double>& signature_z, double a_min,
-                           double a_max, int parameters = 1, const std::vector<double>& signature_var = {});
+                           double a_max, int parameters = 1);
 
 // The misfit between evaluated values of one parameter, from a surrogate: each evaluation's
 // feature means, mean force history, feature scatter and seed count are taken linear in the
