@@ -68,7 +68,8 @@ int run_diagnose(const DiagnoseOptions& o) {
                                                                  " (at least --seeds)"));
   }
   if (o.signature_seeds) {
-    opts.signature_seeds = static_cast<int>(data::check_whole(*o.signature_seeds, 1, 20, "--signature-seeds", ""));
+    opts.signature_seeds = static_cast<int>(data::check_whole(*o.signature_seeds, 1, opts.ensemble_seeds, "--signature-seeds",
+                                                              " (at most --seeds: each probe seed is paired with an ensemble seed)"));
   }
   if (o.budget_runs) {
     opts.budget_runs = static_cast<int>(data::check_whole(*o.budget_runs, 1, std::nullopt, "--budget-runs"));

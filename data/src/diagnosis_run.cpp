@@ -702,11 +702,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   };
 
   // 2. Signatures: each mechanism at its probe value (both sides of the scenario's value for a
-  // parameter it already has), against the ensemble's mean. Not against the ensemble run of the
-  // same seed: a candidate acts from insertion on, so the settled packings already differ and the
-  // flows decorrelate — on flume-A a seed minus its nominal twin scattered more than a seed minus
-  // the 15-seed mean in 55 of 70 cases, by a variance ratio of 1.5 (docs/diagnosis.md): the
-  // pairing only added the twin's own scatter to every signature.
+  // parameter it already has), seeds paired with the ensemble's, so the difference is the
+  // mechanism's and not the seeds'. (Against the ensemble mean instead, which the cached runs
+  // favour on noise, it was tried and not kept: docs/diagnosis.md.)
   run.phase = "signatures";
   std::vector<double> dz, sigma;
   for (const auto& d : out.before) dz.push_back(d.z), sigma.push_back(d.sigma);
@@ -735,7 +733,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     std::vector<double> S(dz.size(), 0.0);
     for (int k = 0; k < o.signature_seeds; ++k) {
       const auto& fc = pt.features[static_cast<std::size_t>(k)];
-      for (std::size_t i = 0; i < S.size(); ++i) S[i] += (fc[i].value - stats.mean[i]) / o.signature_seeds;
+      const auto& fn = ens.features[static_cast<std::size_t>(k)];
+      for (std::size_t i = 0; i < S.size(); ++i) S[i] += (fc[i].value - fn[i].value) / o.signature_seeds;
     }
     for (std::size_t i = 0; i < S.size(); ++i) c.signature_z.push_back(sigma[i] > 0.0 ? S[i] / sigma[i] : nan);
     // The amplitude runs from the scenario's value towards this probe only (a = 1 at the probe),

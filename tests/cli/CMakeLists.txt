@@ -226,7 +226,7 @@ rampart_cli_test(diagnose-pair 0 "1 +rolling_resistance .*pair: [a-z_]+ friction
 set_tests_properties(cli:diagnose-pair PROPERTIES DEPENDS "cli:diagnose-make-pair-recording;cli:diagnose-concealed-rolling")
 rampart_cli_test(diagnose-bad-run-cache 3 "--run-cache .*recording-ok.csv/cache: cannot create the folder.*allowed: a folder that can be created"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --run-cache ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv/cache)
-rampart_cli_test(diagnose-bad-signature-seeds 2 "--signature-seeds 0: allowed: a whole number 1..20"
+rampart_cli_test(diagnose-bad-signature-seeds 2 "--signature-seeds 0: allowed: a whole number 1..5 \\(at most --seeds"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --signature-seeds 0)
 rampart_cli_test(diagnose-bad-mechanism 2 "--mechanisms rolling: unknown mechanism; allowed: rolling_resistance" 
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --mechanisms rolling)

@@ -41,7 +41,7 @@ std::vector<Mechanism> mechanism_library(const Scenario& scenario, std::vector<s
 struct DiagnosisOptions {
   int ensemble_seeds = 5;     // the noise band (issue: at least 5)
   int ensemble_max_seeds = 15; // extended by ensemble_seeds at a time while a feature is undecided (beyond 3σ, inside the t gate)
-  int signature_seeds = 1;    // per candidate, each seed against the ensemble mean
+  int signature_seeds = 1;    // per candidate, paired with the first ensemble seeds
   int confirm_candidates = 3; // the best of the screening, each re-run at its estimate to rank them by real runs
   int confirm_tied = 3;       // more cheap candidates confirmed when their screening Δχ² is within 9 of the best's
   int refine_steps = 1;       // search steps for each confirmed rival that removes at least half the best's misfit

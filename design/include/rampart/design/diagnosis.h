@@ -117,7 +117,7 @@ struct Channel {
 std::vector<ResidualWindow> locate_windows(const std::vector<double>& t_s, const std::vector<Channel>& channels,
                                            double window_s, double noise_sd_N, double threshold = 3.0);
 
-// A mechanism's signature — how the features move (against the ensemble mean) when it is switched on at a
+// A mechanism's signature — how the features move (paired by seed) when it is switched on at a
 // probe value — fitted to the observed deviation: Δ_obs ≈ a·S in units of σ, a ∈ [a_min, a_max]
 // (a = 1: the probe value). chi² of the residual over the significant-or-not features alike,
 // AIC = chi² + 2·(parameters).
