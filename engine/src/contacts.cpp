@@ -92,7 +92,6 @@ void Simulation::State::compute_forces() {
         const double nx = b.nx[e], ny = b.ny[e], nz = b.nz[e];
         const double ftx = b.ftx[e], fty = b.fty[e], ftz = b.ftz[e];
         const double fx = b.fn[e] * nx + ftx, fy = b.fn[e] * ny + fty, fz = b.fn[e] * nz + ftz;
-        strain += std::max(0.0, b.fn[e]) * b.delta[e];
         // Torque of the tangential force about i's centre: (−a_i·n) × F_t.
         const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
         p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
@@ -108,6 +107,9 @@ void Simulation::State::compute_forces() {
         } else {
           add_reaction(r);
         }
+      }
+      if (measure_strain) {
+        for (std::size_t e = 0; e < b.n; ++e) strain += std::max(0.0, b.fn[e]) * b.delta[e];
       }
       b.n = 0;
     };
@@ -253,13 +255,15 @@ void Simulation::State::compute_forces() {
         }
         wall_contacts += b.n;
         wall.model.apply(b);
+        if (measure_strain) {
+          for (std::size_t e = 0; e < b.n; ++e) strain += std::max(0.0, b.fn[e]) * b.delta[e];
+        }
         double* part = &wall_partials[blk * partial_stride + wall_offset[w]];
         double* moment = part + 3 * wall.g.cells;
         for (std::size_t e = 0; e < b.n; ++e) {
           const std::size_t i = particle_of[e];
           const double nx = b.nx[e], ny = b.ny[e], nz = b.nz[e];
           const double fx = b.fn[e] * nx + b.ftx[e], fy = b.fn[e] * ny + b.fty[e], fz = b.fn[e] * nz + b.ftz[e];
-          strain += std::max(0.0, b.fn[e]) * b.delta[e];
           p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
           const double cx = ny * b.ftz[e] - nz * b.fty[e], cy = nz * b.ftx[e] - nx * b.ftz[e],
                        cz = nx * b.fty[e] - ny * b.ftx[e];

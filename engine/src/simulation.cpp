@@ -430,7 +430,9 @@ Simulation Simulation::create(const SimulationSpec& spec, const LawRegistry& reg
   s->index_of_id.resize(s->p.size());  // ids are the indices until the first sort
   for (std::size_t i = 0; i < s->p.size(); ++i) s->index_of_id[i] = static_cast<std::uint32_t>(i);
   s->rebuild_neighbors();
+  s->measure_strain = true;
   s->compute_forces();
+  s->measure_strain = false;
   if (s->stats.max_overlap_fraction > spec.max_overlap_fraction) {
     throw InputError(fmt::format("particles overlap by {:.3g} of a radius at the start; allowed: up to {}",
                                  s->stats.max_overlap_fraction, spec.max_overlap_fraction));
@@ -567,7 +569,11 @@ double Simulation::settle(const std::function<bool(double t_s)>& on_check) {
       throw SettlingTimeout(fmt::format("settling did not end within {} s: kinetic energy {:.3g} J, threshold {:.3g} J",
                                         st.max_time_s, kinetic_energy_J(), st.kinetic_energy_J));
     }
-    step(every);
+    // The last step of each check measures the contacts' strain: the reference if it ends here.
+    if (every > 1) step(every - 1);
+    s.measure_strain = true;
+    step(1);
+    s.measure_strain = false;
     if (on_check && !on_check(s.t - t0)) return s.t - t0;
   }
   const double settle_time = s.t - t0;

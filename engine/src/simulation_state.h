@@ -83,6 +83,9 @@ struct Simulation::State {
 
   // Neighbour list: half list in CSR form over particles in cell order.
   double skin = 0, cell_size = 0;
+  // compute_forces sums stats.strain_energy_bound_J only while this is set: at creation and on
+  // the last step of each settling check, the moments the energy check takes its reference.
+  bool measure_strain = false;
   int ncx = 1, ncy = 1, ncz = 1;
   Vec3 grid_min;
   // Slot k of owner i (pair_off[i] ≤ k < pair_off[i+1]) holds the pair (i, pair_j[k]), i < j.

@@ -41,6 +41,8 @@ struct StepStats {
   double max_overlap_fraction = 0.0;
   // Σ max(0, F_n)·δ over the contacts, J: at least the elastic energy they store (∫F dδ ≤ F·δ for
   // a normal force that grows with the overlap — Hertz stores 2/5 of it, a linear spring 1/2).
+  // Summed only at creation and on the last step of each settling check (else 0): the energy
+  // check's reference moments, kept off the other steps' force loops.
   double strain_energy_bound_J = 0.0;
   std::size_t pair_contacts = 0;
   std::size_t wall_contacts = 0;
