@@ -14,6 +14,17 @@
 
 namespace rampart::engine {
 
+namespace {
+
+// A batch's share of StepStats::strain_energy_bound_J, after its law has set F_n.
+double strain_bound_J(const ContactBatch& b) {
+  double s = 0.0;
+  for (std::size_t e = 0; e < b.n; ++e) s += std::max(0.0, b.fn[e]) * b.delta[e];
+  return s;
+}
+
+}  // namespace
+
 void Simulation::State::compute_forces() {
   const std::size_t n = p.size();
   const int stride = pair_model.history_stride();
@@ -108,9 +119,7 @@ void Simulation::State::compute_forces() {
           add_reaction(r);
         }
       }
-      if (measure_strain) {
-        for (std::size_t e = 0; e < b.n; ++e) strain += std::max(0.0, b.fn[e]) * b.delta[e];
-      }
+      if (measure_strain) strain += strain_bound_J(b);
       b.n = 0;
     };
     b.n = 0;
@@ -255,9 +264,7 @@ void Simulation::State::compute_forces() {
         }
         wall_contacts += b.n;
         wall.model.apply(b);
-        if (measure_strain) {
-          for (std::size_t e = 0; e < b.n; ++e) strain += std::max(0.0, b.fn[e]) * b.delta[e];
-        }
+        if (measure_strain) strain += strain_bound_J(b);
         double* part = &wall_partials[blk * partial_stride + wall_offset[w]];
         double* moment = part + 3 * wall.g.cells;
         for (std::size_t e = 0; e < b.n; ++e) {
