@@ -29,6 +29,8 @@ std::shared_ptr<ValidateOptions> setup_validate(CLI::App& app) {
   sub->add_option("--doc", o->doc, "The Markdown table to regenerate (default docs/validation.md)");
   sub->add_option("--threads", o->threads, "OpenMP threads per run (0: all cores)")->check(CLI::Range(0, 1024));
   sub->add_flag("--list", o->list, "List the rows and exit");
+  sub->add_flag("--table-only", o->table_only, "Run nothing: regenerate the table from the row results, marking stale rows")
+      ->excludes("--rows");
   sub->footer("\nExit code: 0 when every row run passes, 5 when one misses.\n");
   return o;
 }
@@ -42,7 +44,9 @@ int run_validate(const ValidateOptions& o) {
     return ok;
   }
   std::vector<const data::ValidationRow*> selected;
-  if (o.rows.empty()) {
+  if (o.table_only) {
+    // nothing to run
+  } else if (o.rows.empty()) {
     for (const auto& r : plan) selected.push_back(&r);
   } else {
     std::string rest = o.rows;
@@ -106,8 +110,21 @@ int run_validate(const ValidateOptions& o) {
                 t.str().c_str());
     all_pass = all_pass && result["pass"].get<bool>();
   }
-  data::write_file_atomically(o.doc, reports::validation_markdown(plan, o.results));
+  const auto checksum_now = [](const std::string& name) {
+    try {
+      return reports::fnv1a64_hex(data::load_scenario(name).text);
+    } catch (const std::exception&) {
+      return std::string();  // a scenario that no longer loads: its row's other checks still say it
+    }
+  };
+  data::write_file_atomically(o.doc, reports::validation_markdown(plan, o.results, checksum_now));
   std::printf("wrote %s\n", o.doc.c_str());
+  for (const auto& row : plan) {
+    const auto text = data::read_file_if_readable(std::filesystem::path(o.results) / (row.case_name + ".json"));
+    if (!text) continue;
+    const auto why = reports::stale_reasons(row, nlohmann::json::parse(*text), checksum_now);
+    if (!why.empty()) std::printf("stale: %s: %s\n", row.case_name.c_str(), fmt::format("{}", fmt::join(why, "; ")).c_str());
+  }
   return all_pass ? ok : validation_miss;
 }
 

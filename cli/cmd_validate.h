@@ -15,6 +15,7 @@ struct ValidateOptions {
   std::string doc = "docs/validation.md";
   int threads = 0;
   bool list = false;
+  bool table_only = false;
 };
 
 std::shared_ptr<ValidateOptions> setup_validate(CLI::App& app);

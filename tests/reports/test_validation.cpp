@@ -1,5 +1,10 @@
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
 #include <rampart/data/validation_plan.h>
 #include <rampart/engine/error.h>
 #include <rampart/reports/validation.h>
@@ -90,4 +95,37 @@ TEST_CASE("the embedded validation plan names its scenarios, and a bad plan is a
                        doctest::Contains("p.toml:4: row.checks.value: must be a number, not the string \"1\""), InputError);
   CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "seed = 3\nchecks = [ { key = \"F\", value = 1.0, rel_tol = 0.1 } ]\n", "p.toml"),
                        doctest::Contains("p.toml:4: row.seed: unknown key; allowed in [row]: also, case, checks, scenario, seeds, source"), InputError);
+}
+
+TEST_CASE("a row's result is marked stale when its scenario, seeds or targets changed since it was run") {
+  const auto plan = data::parse_validation_plan(plan_text, "plan.toml");
+  const auto result = reports::evaluate_validation_row(
+      plan[0], [](const std::string& s, int k) { return summary(s, k, 11.0, 4.2, 0.015); }, "test");
+  const auto same = [](const std::string&) { return std::string("x"); };
+  CHECK(reports::stale_reasons(plan[0], result, same).empty());
+  CHECK(reports::stale_reasons(plan[0], result, [](const std::string&) { return std::string(); }).empty());  // unreadable: no claim
+
+  const auto ref_edited = [](const std::string& s) { return std::string(s == "ref" ? "y" : "x"); };
+  const auto why = reports::stale_reasons(plan[0], result, ref_edited);
+  REQUIRE(why.size() == 1);
+  CHECK(why[0] == "scenario text changed since the runs: ref (runs x, file now y)");
+
+  auto more_seeds = plan[0];
+  more_seeds.seeds = 3;
+  more_seeds.checks[1].value = 4.5;
+  const auto why2 = reports::stale_reasons(more_seeds, result, same);
+  REQUIRE(why2.size() == 2);
+  CHECK(why2[0] == "2 seeds run, the plan asks 3");
+  CHECK(why2[1] == "the plan's checks, targets or tolerances changed since");
+
+  const auto dir = std::filesystem::temp_directory_path() / ("rampart-test-validation-stale-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "a.json") << result.dump();
+  const auto fresh = reports::validation_markdown(plan, dir, same);
+  CHECK(fresh.find("stale") == std::string::npos);
+  const auto stale = reports::validation_markdown(plan, dir, ref_edited);
+  CHECK(stale.find("| **MISS** (stale) |") != std::string::npos);
+  CHECK(stale.find("- a: scenario text changed since the runs: ref (runs x, file now y).") != std::string::npos);
+  std::filesystem::remove_all(dir);
 }

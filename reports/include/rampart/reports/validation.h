@@ -17,8 +17,18 @@ using SummaryProvider = std::function<nlohmann::json(const std::string& scenario
 nlohmann::ordered_json evaluate_validation_row(const data::ValidationRow& row, const SummaryProvider& summary,
                                                const std::string& command);
 
+// The checksum (FNV-1a 64, hex) of a scenario's text as it is now; empty when it cannot be read.
+using ChecksumProvider = std::function<std::string(const std::string& scenario)>;
+
+// What makes a row's result out of date against the plan and the scenarios as they are now: a
+// scenario whose text changed since its runs, another number of seeds, other checks or targets.
+// Empty when the result still stands for the row.
+std::vector<std::string> stale_reasons(const data::ValidationRow& row, const nlohmann::json& result,
+                                       const ChecksumProvider& checksum_now);
+
 // The Markdown table for all rows of the plan: rows with a result file in results_dir show
-// it, the others say they have not been run.
-std::string validation_markdown(const std::vector<data::ValidationRow>& plan, const std::filesystem::path& results_dir);
+// it, the others say they have not been run; a stale result is marked and says why.
+std::string validation_markdown(const std::vector<data::ValidationRow>& plan, const std::filesystem::path& results_dir,
+                                const ChecksumProvider& checksum_now);
 
 }  // namespace rampart::reports
