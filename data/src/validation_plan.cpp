@@ -16,6 +16,7 @@ std::string ValidationCheck::label() const {
   if (index) l += fmt::format("[{}]", *index);
   if (per_width) l += " per width";
   if (!relative_to.empty()) l += " / " + relative_to;
+  if (own_scenario) l += " of " + scenario;
   return l;
 }
 
@@ -66,6 +67,7 @@ std::vector<ValidationRow> parse_validation_plan(std::string_view text, const st
         key = key.substr(0, b);
       }
       k.key = key;
+      k.own_scenario = c.has("scenario");
       k.scenario = c.string("scenario").value_or(r.scenario);
       k.per_width = c.flag("per_width").value_or(false);
       k.relative_to = c.string("relative_to").value_or(std::string());
@@ -80,11 +82,15 @@ std::vector<ValidationRow> parse_validation_plan(std::string_view text, const st
         const auto v = c.numbers("range");
         if (v.size() != 2) throw InputError(fmt::format("{}: allowed: [lo, hi]", c.at("range")));
         k.lo = v[0], k.hi = v[1];
+      } else if (c.has("min")) {
+        // A premise of the row rather than a published target (h_f/d >= 4 for a coarse grain).
+        k.kind = ValidationCheck::Kind::at_least;
+        k.lo = *c.number("min");
       } else if (c.has("value")) {
         k.kind = ValidationCheck::Kind::value;
         k.value = *c.number("value");
       } else {
-        throw InputError(fmt::format("{}: check '{}' needs mean and sd, value, or range", c.here(), k.key));
+        throw InputError(fmt::format("{}: check '{}' needs mean and sd, value, range, or min", c.here(), k.key));
       }
       c.finish();
       r.checks.push_back(k);

@@ -35,6 +35,7 @@ std::string target_text(const data::ValidationCheck& c) {
     case data::ValidationCheck::Kind::mean_sd: return fmt::format("{} ± {}", num(c.mean), num(c.sd));
     case data::ValidationCheck::Kind::value: return num(c.value);
     case data::ValidationCheck::Kind::range: return fmt::format("{} – {}", num(c.lo), num(c.hi));
+    case data::ValidationCheck::Kind::at_least: return fmt::format("≥ {}", num(c.lo));
   }
   return "";
 }
@@ -45,6 +46,7 @@ std::string tolerance_text(const data::ValidationCheck& c) {
     case data::ValidationCheck::Kind::value: return fmt::format("{} %", num(100 * c.rel_tol));
     case data::ValidationCheck::Kind::range:
       return c.rel_tol > 0 ? fmt::format("inside, or within {} %", num(100 * c.rel_tol)) : std::string("inside");
+    case data::ValidationCheck::Kind::at_least: return "at least";
   }
   return "";
 }
@@ -107,6 +109,10 @@ ordered_json evaluate_validation_row(const data::ValidationRow& row, const Summa
                     : mean > c.hi ? fmt::format("{:.1f} % above", 100 * above) : std::string("inside");
         break;
       }
+      case data::ValidationCheck::Kind::at_least:
+        ok = ok && mean >= c.lo;
+        deviation = mean < c.lo ? fmt::format("{:.1f} % below", 100 * (c.lo - mean) / c.lo) : std::string("met");
+        break;
     }
     pass = pass && ok;
     ordered_json cj;

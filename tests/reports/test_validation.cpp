@@ -25,6 +25,7 @@ checks = [
   { key = "F_late_cell_N[1]", value = 4.0, rel_tol = 0.10 },
   { key = "h_flow_m", range = [0.01, 0.02] },
   { key = "F_peak_N", per_width = true, relative_to = "ref", value = 2.0, rel_tol = 0.05 },
+  { key = "h_flow_m", scenario = "ref", min = 0.012 },
 ]
 )";
 
@@ -54,6 +55,7 @@ TEST_CASE("validation rows: each tolerance passes inside and misses outside, wit
   CHECK(plan[0].scenarios() == std::vector<std::string>{"s", "ref"});
   CHECK(plan[0].checks[1].index == std::size_t{1});
   CHECK(plan[0].checks[3].label() == "F_peak_N per width / ref");
+  CHECK(plan[0].checks[4].label() == "h_flow_m of ref");
 
   // Ratio check: (F_s/0.05)/(F_ref/0.2) per seed: seed 1 (10.5/0.05)/(11/0.2), seed 2 (11.5/0.05)/(12/0.2).
   const auto pass = reports::evaluate_validation_row(
@@ -77,6 +79,15 @@ TEST_CASE("validation rows: each tolerance passes inside and misses outside, wit
   CHECK(miss["checks"][1]["pass"] == false);
   CHECK(miss["checks"][2]["pass"] == false);
   CHECK(miss["checks"][2]["deviation"] == "25.0 % above");
+
+  // A lower bound on the other scenario's value: met at 0.015, missed at 0.010 (by 16.7 %).
+  CHECK(pass["checks"][4]["pass"] == true);
+  CHECK(pass["checks"][4]["deviation"] == "met");
+  CHECK(pass["checks"][4]["target"] == "≥ 0.012");
+  const auto shallow = reports::evaluate_validation_row(
+      plan[0], [](const std::string& s, int k) { return summary(s, k, 11.0, 4.2, 0.010); }, "test");
+  CHECK(shallow["checks"][4]["pass"] == false);
+  CHECK(shallow["checks"][4]["deviation"] == "16.7 % below");
 }
 
 TEST_CASE("the embedded validation plan names its scenarios, and a bad plan is an error") {
@@ -85,7 +96,7 @@ TEST_CASE("the embedded validation plan names its scenarios, and a bad plan is a
   CHECK(plan.front().seeds == 10);  // the full row: ten seeds (docs/validation-notes.md)
   CHECK_THROWS_AS(data::parse_validation_plan("[[row]]\ncase = \"x\"\n", "p.toml"), InputError);
   CHECK_THROWS_WITH_AS(data::parse_validation_plan("[[row]]\ncase = \"x\"\nscenario = \"y\"\nchecks = [ { key = \"F\" } ]\n", "p.toml"),
-                       doctest::Contains("needs mean and sd, value, or range"), InputError);
+                       doctest::Contains("needs mean and sd, value, range, or min"), InputError);
   const std::string row = "[[row]]\ncase = \"x\"\nscenario = \"y\"\n";
   CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "checks = [ { key = \"F[a]\", value = 1.0, rel_tol = 0.1 } ]\n", "p.toml"),
                        doctest::Contains("p.toml:4: row.checks.key \"F[a]\": allowed: a summary key, or a list key with an index"), InputError);
