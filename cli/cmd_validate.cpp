@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
 #include <fmt/format.h>
 #include <rampart/data/atomic_file.h>
+#include <rampart/data/job_runner.h>
 #include <rampart/data/scenario.h>
 #include <rampart/data/scenario_run.h>
 #include <rampart/data/validation_plan.h>
@@ -24,10 +26,12 @@ std::shared_ptr<ValidateOptions> setup_validate(CLI::App& app) {
   auto* sub = app.add_subcommand("validate", "Run the validation rows (data/validation.toml, or --plan) and regenerate docs/validation.md");
   sub->add_option("--plan", o->plan, "A validation plan of your own, in data/validation.toml's format (default: that file)");
   sub->add_option("--rows", o->rows, "Comma-separated cases to run (default: all); the others keep their last results");
-  sub->add_option("--runs", o->runs, "Folder of the runs (<scenario>/seed-<k>/); a complete run of the same scenario text is reused");
+  sub->add_option("--runs", o->runs, "Folder of the runs (<scenario name>/seed-<k>/); a complete run of the same scenario text is reused");
   sub->add_option("--results", o->results, "Folder of the per-row result files (default docs/validation)");
   sub->add_option("--doc", o->doc, "The Markdown table to regenerate (default docs/validation.md)");
-  sub->add_option("--threads", o->threads, "OpenMP threads per run (0: all cores)")->check(CLI::Range(0, 1024));
+  sub->add_option("--threads", o->threads,
+                  "Cores in all (0: every core): the runs go as independent jobs, as many at once as there are cores")
+      ->check(CLI::Range(0, 1024));
   sub->add_flag("--list", o->list, "List the rows and exit");
   sub->add_flag("--table-only", o->table_only, "Run nothing: regenerate the table from the row results, marking stale rows")
       ->excludes("--rows");
@@ -64,38 +68,69 @@ int run_validate(const ValidateOptions& o) {
       selected.push_back(found);
     }
   }
-  const bool tty = isatty(fileno(stderr));
+  // Every run the selected rows need, once: a complete summary of the same scenario text and
+  // seed is reused; the others run as independent jobs, as many at once as there are cores.
+  // By the scenario's own name: a plan may give a scenario as a path.
+  const auto run_dir = [&](const data::Scenario& sc, int seed) {
+    return std::filesystem::path(o.runs) / sc.name / fmt::format("seed-{}", seed);
+  };
   std::map<std::pair<std::string, int>, nlohmann::json> cache;
-  const auto summary = [&](const std::string& name, int seed) -> nlohmann::json {
-    const auto key = std::make_pair(name, seed);
-    if (auto it = cache.find(key); it != cache.end()) return it->second;
-    const data::Scenario sc = data::load_scenario(name);
-    const std::string checksum = reports::fnv1a64_hex(sc.text);
-    const auto dir = std::filesystem::path(o.runs) / name / fmt::format("seed-{}", seed);
-    if (const auto text = data::read_file_if_readable(dir / "summary.json")) {
-      try {
-        const auto j = nlohmann::json::parse(*text);
-        if (!j.value("partial", true) && !j.contains("overrides") && j["scenario"].value("checksum_fnv1a64", "") == checksum &&
-            j.value("seed", 0) == seed) {
-          std::fprintf(stderr, "validate: reusing %s\n", dir.string().c_str());
-          return cache[key] = j;
+  std::vector<std::pair<std::string, int>> to_run;
+  for (const auto* row : selected) {
+    for (const auto& name : row->scenarios()) {
+      const data::Scenario sc = data::load_scenario(name);
+      const std::string checksum = reports::fnv1a64_hex(sc.text);
+      for (int seed = 1; seed <= row->seeds; ++seed) {
+        const auto key = std::make_pair(name, seed);
+        if (cache.count(key) || std::find(to_run.begin(), to_run.end(), key) != to_run.end()) continue;
+        const auto dir = run_dir(sc, seed);
+        bool reused = false;
+        if (const auto text = data::read_file_if_readable(dir / "summary.json")) {
+          try {
+            const auto j = nlohmann::json::parse(*text);
+            if (!j.value("partial", true) && !j.contains("overrides") && j["scenario"].value("checksum_fnv1a64", "") == checksum &&
+                j.value("seed", 0) == seed) {
+              std::fprintf(stderr, "validate: reusing %s\n", dir.string().c_str());
+              cache[key] = j, reused = true;
+            }
+          } catch (const std::exception&) {
+            // not a complete summary: run again
+          }
         }
-      } catch (const std::exception&) {
-        // not a complete summary: run again
+        if (!reused) to_run.push_back(key);
       }
     }
-    std::fprintf(stderr, "validate: running %s seed %d\n", name.c_str(), seed);
-    data::RunControl control;
-    if (tty) {
-      control.progress = [&](std::string_view phase, double t, double t_end, std::size_t n, double wall) {
-        std::fprintf(stderr, "\r  %s t = %.3f s of %.3g s, %zu particles, %.0f s   ", std::string(phase).c_str(), t, t_end, n, wall);
-      };
-    }
-    const auto run = data::run_scenario(sc, static_cast<std::uint64_t>(seed), o.threads, control);
-    if (tty) std::fprintf(stderr, "\n");
-    reports::Provenance prov{fmt::format("rampart simulate {} --seed {} --out {}", name, seed, dir.string()), sc.name, sc.origin, checksum};
-    return cache[key] = reports::write_simulation_outputs(dir, sc, run, prov);
-  };
+  }
+  data::LocalJobRunner runner(cores_to_use(o.threads));
+  const bool one_at_a_time = to_run.size() == 1 || runner.cores() == 1;
+  const bool tty = isatty(fileno(stderr)) && one_at_a_time;  // one progress line needs one run at a time
+  std::vector<nlohmann::json> ran(to_run.size());
+  std::vector<data::Job> jobs;
+  for (std::size_t i = 0; i < to_run.size(); ++i) {
+    jobs.push_back({fmt::format("{} seed {}", to_run[i].first, to_run[i].second), [&, i](int threads) {
+                      const auto& [name, seed] = to_run[i];
+                      const data::Scenario sc = data::load_scenario(name);
+                      const auto dir = run_dir(sc, seed);
+                      std::fprintf(stderr, "validate: running %s seed %d on %d thread%s\n", name.c_str(), seed, threads,
+                                   threads == 1 ? "" : "s");
+                      data::RunControl control;
+                      if (tty) {
+                        control.progress = [](std::string_view phase, double t, double t_end, std::size_t n, double wall) {
+                          std::fprintf(stderr, "\r  %s t = %.3f s of %.3g s, %zu particles, %.0f s   ", std::string(phase).c_str(), t,
+                                       t_end, n, wall);
+                        };
+                      }
+                      const auto run = data::run_scenario(sc, static_cast<std::uint64_t>(seed), threads, control);
+                      if (tty) std::fprintf(stderr, "\n");
+                      reports::Provenance prov{fmt::format("rampart simulate {} --seed {} --out {}", name, seed, dir.string()), sc.name,
+                                               sc.origin, reports::fnv1a64_hex(sc.text)};
+                      ran[i] = reports::write_simulation_outputs(dir, sc, run, prov);
+                      std::fprintf(stderr, "validate: %s seed %d done (%.0f s)\n", name.c_str(), seed, run.wall_s);
+                    }});
+  }
+  runner.run_all(jobs);
+  for (std::size_t i = 0; i < to_run.size(); ++i) cache[to_run[i]] = std::move(ran[i]);
+  const auto summary = [&](const std::string& name, int seed) -> nlohmann::json { return cache.at({name, seed}); };
   bool all_pass = true;
   for (const auto* row : selected) {
     const auto result = reports::evaluate_validation_row(*row, summary, command_line());

@@ -117,6 +117,12 @@ rampart_cli_test(validation-flume-a-3-seeds 0 "flume-a \\(3 seeds\\): pass.*wrot
   ARGS validate --plan ${CMAKE_CURRENT_SOURCE_DIR}/validation-flume-a-3-seeds.toml --rows flume-a --runs validation-runs
        --results validation-results --doc validation.md)
 set_tests_properties(cli:validation-flume-a-3-seeds PROPERTIES FIXTURES_REQUIRED flume_a_runs)
+# A plan of one's own that gives its scenario as a path: the runs go under the scenario's name,
+# as independent jobs two at a time, and a premise check (min) is read from them.
+file(WRITE ${work}/validation-tiny.toml "[[row]]\ncase = \"tiny\"\nscenario = \"${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny.toml\"\nseeds = 3\nsource = \"the test suite's tiny flume\"\nchecks = [\n  { key = \"F_late_N\", range = [0.15, 0.40] },\n  { key = \"h_flow_over_d\", min = 1.5 },\n]\n")
+rampart_cli_test(validate-plan-with-path 0 "tiny \\(3 seeds\\): pass.*h_flow_over_d +≥ 1.5 +at least .* met +pass"
+  PRESENT validation-tiny-runs/tiny/seed-3/summary.json
+  ARGS validate --plan validation-tiny.toml --runs validation-tiny-runs --results validation-tiny-results --doc validation-tiny.md --threads 2)
 rampart_cli_test(validate-plan-unknown-key 2 "validation-plan-typo.toml:6: row.checks.sdev: unknown key; allowed in .row.checks.: key, mean"
   ARGS validate --plan ${CMAKE_CURRENT_SOURCE_DIR}/validation-plan-typo.toml --list)
 rampart_cli_test(validate-plan-bad-seeds 2 "validation-plan-bad-seeds.toml:4: row.seeds: must be a number, not the string .three."
