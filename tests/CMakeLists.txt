@@ -12,6 +12,7 @@ add_executable(rampart_tests
   design/test_similitude.cpp
   design/test_calibration.cpp
   design/test_signal.cpp
+  design/test_run_record.cpp
   design/test_diagnosis.cpp
   data/test_csv_table.cpp
   data/test_hand_check_case.cpp

@@ -97,6 +97,16 @@ RunSummary summarize(const RunRecord& r, const SummaryOptions& o) {
                                     p.name, o.min_probe_particles));
     }
   }
+  if (!r.probes.empty()) {
+    const auto& p = r.probes.front();
+    std::vector<double> passage;
+    for (std::size_t i = 0; i < p.t_s.size(); ++i) {
+      if (p.t_s[i] <= s.t_peak_smoothed_s && p.n_particles[i] >= static_cast<double>(o.min_probe_particles)) {
+        passage.push_back(p.h_flow_m[i]);
+      }
+    }
+    if (!passage.empty()) s.h_flow_passage_m = median(passage);
+  }
   // α from the hydrodynamic law F = α·ρ·v²·h·b, where the probe gives ρ·h·b directly as the
   // flow's mass per unit length (SCENARIO.md §6 probe momentum flux), so no bulk density is assumed.
   if (s.v_probe_mps && s.flow_mass_per_length_kg_per_m && *s.v_probe_mps > 0) {

@@ -154,6 +154,13 @@ void filter_in_place(const Biquad& f, std::vector<double>& x) {
 
 }  // namespace
 
+double median(std::span<const double> values) {
+  require_series(values, "median");
+  std::vector<double> sorted(values.begin(), values.end());
+  std::sort(sorted.begin(), sorted.end());
+  return median_of_sorted(sorted);
+}
+
 std::vector<double> centred_moving_average(std::span<const double> values, std::size_t window_samples) {
   constexpr const char* what = "centred moving average";
   require_series(values, what);

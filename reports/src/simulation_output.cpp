@@ -83,6 +83,10 @@ ordered_json simulation_summary_json(const data::Scenario& sc, const data::RunRe
   j["Fr"] = opt(s.froude);
   j["d_mean_m"] = json_number(run.d_mean_m);
   j["h_flow_over_d"] = s.h_flow_m && run.d_mean_m > 0 ? json_number(*s.h_flow_m / run.d_mean_m) : ordered_json(nullptr);
+  j["h_flow_passage_m"] = opt(s.h_flow_passage_m);
+  j["h_flow_passage_over_d"] =
+      s.h_flow_passage_m && run.d_mean_m > 0 ? json_number(*s.h_flow_passage_m / run.d_mean_m) : ordered_json(nullptr);
+  j["h_flow_passage_definition"] = "median of the first probe's h_flow over its samples with enough particles up to t_peak_smoothed_s";
   j["Fr_definition"] = std::string(design::formula(design::FroudeDefinition::slope));
   j["flow_mass_per_length_kg_per_m"] = opt(s.flow_mass_per_length_kg_per_m);
   j["alpha"] = opt(s.alpha);

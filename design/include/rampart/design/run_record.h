@@ -58,6 +58,11 @@ struct RunSummary {
   double M_base_peak_Nm = 0.0;               // maximum over time of Σ F_i·h_i
   std::optional<double> v_probe_mps, h_flow_m, froude;  // mean of the probe before arrival; Fr = v/√(g h cos θ)
   std::optional<double> flow_mass_per_length_kg_per_m;  // probe mass / probe length, same samples
+  // The flow's depth over its passage, as a distance laser over the flume reads it: the median
+  // of the probe's h_flow from its first sample with enough particles to the smoothed peak
+  // (after it the deposit backs up towards the probe). The median leaves out a grain thrown
+  // above the flow, which sets max(z + r) of one sample.
+  std::optional<double> h_flow_passage_m;
   std::optional<double> alpha;               // F_peak_smoothed / (ρ v² h b) with ρ h b = mass per length
   std::optional<double> K_onr;               // F_late / (ρ g cos θ h_dep² b) (ONR convention, static_pressure.h)
   std::optional<double> h_deposit_m, m_retained_kg;

@@ -22,6 +22,9 @@ namespace rampart::design {
 // the input; a window longer than the series is allowed).
 std::vector<double> centred_moving_average(std::span<const double> values, std::size_t window_samples);
 
+// The median (the mean of the two middle values for an even count); at least one value.
+double median(std::span<const double> values);
+
 struct WindowMean {
   double t_start_s = 0.0;  // t_origin + k·window
   double t_end_s = 0.0;    // t_start + window, also for a last window the record ends inside
