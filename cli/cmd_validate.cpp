@@ -68,19 +68,21 @@ int run_validate(const ValidateOptions& o) {
       selected.push_back(found);
     }
   }
-  // Every run the selected rows need, once: a complete summary of the same scenario text and
-  // seed is reused; the others run as independent jobs, as many at once as there are cores.
   // By the scenario's own name: a plan may give a scenario as a path.
   const auto run_dir = [&](const data::Scenario& sc, int seed) {
     return std::filesystem::path(o.runs) / sc.name / fmt::format("seed-{}", seed);
   };
+  data::LocalJobRunner runner(cores_to_use(o.threads));
   std::map<std::pair<std::string, int>, nlohmann::json> cache;
-  std::vector<std::pair<std::string, int>> to_run;
-  for (const auto* row : selected) {
-    for (const auto& name : row->scenarios()) {
+  // The runs a row needs that no earlier row made: a complete summary of the same scenario text
+  // and seed is reused; the others run as independent jobs, as many at once as there are cores.
+  // Row by row, so each row's result is written as soon as its runs are done.
+  const auto run_row = [&](const data::ValidationRow& row) {
+    std::vector<std::pair<std::string, int>> to_run;
+    for (const auto& name : row.scenarios()) {
       const data::Scenario sc = data::load_scenario(name);
       const std::string checksum = reports::fnv1a64_hex(sc.text);
-      for (int seed = 1; seed <= row->seeds; ++seed) {
+      for (int seed = 1; seed <= row.seeds; ++seed) {
         const auto key = std::make_pair(name, seed);
         if (cache.count(key) || std::find(to_run.begin(), to_run.end(), key) != to_run.end()) continue;
         const auto dir = run_dir(sc, seed);
@@ -100,39 +102,38 @@ int run_validate(const ValidateOptions& o) {
         if (!reused) to_run.push_back(key);
       }
     }
-  }
-  data::LocalJobRunner runner(cores_to_use(o.threads));
-  const bool one_at_a_time = to_run.size() == 1 || runner.cores() == 1;
-  const bool tty = isatty(fileno(stderr)) && one_at_a_time;  // one progress line needs one run at a time
-  std::vector<nlohmann::json> ran(to_run.size());
-  std::vector<data::Job> jobs;
-  for (std::size_t i = 0; i < to_run.size(); ++i) {
-    jobs.push_back({fmt::format("{} seed {}", to_run[i].first, to_run[i].second), [&, i](int threads) {
-                      const auto& [name, seed] = to_run[i];
-                      const data::Scenario sc = data::load_scenario(name);
-                      const auto dir = run_dir(sc, seed);
-                      std::fprintf(stderr, "validate: running %s seed %d on %d thread%s\n", name.c_str(), seed, threads,
-                                   threads == 1 ? "" : "s");
-                      data::RunControl control;
-                      if (tty) {
-                        control.progress = [](std::string_view phase, double t, double t_end, std::size_t n, double wall) {
-                          std::fprintf(stderr, "\r  %s t = %.3f s of %.3g s, %zu particles, %.0f s   ", std::string(phase).c_str(), t,
-                                       t_end, n, wall);
-                        };
-                      }
-                      const auto run = data::run_scenario(sc, static_cast<std::uint64_t>(seed), threads, control);
-                      if (tty) std::fprintf(stderr, "\n");
-                      reports::Provenance prov{fmt::format("rampart simulate {} --seed {} --out {}", name, seed, dir.string()), sc.name,
-                                               sc.origin, reports::fnv1a64_hex(sc.text)};
-                      ran[i] = reports::write_simulation_outputs(dir, sc, run, prov);
-                      std::fprintf(stderr, "validate: %s seed %d done (%.0f s)\n", name.c_str(), seed, run.wall_s);
-                    }});
-  }
-  runner.run_all(jobs);
-  for (std::size_t i = 0; i < to_run.size(); ++i) cache[to_run[i]] = std::move(ran[i]);
+    const bool tty = isatty(fileno(stderr)) && (to_run.size() == 1 || runner.cores() == 1);  // one progress line: one run at a time
+    std::vector<nlohmann::json> ran(to_run.size());
+    std::vector<data::Job> jobs;
+    for (std::size_t i = 0; i < to_run.size(); ++i) {
+      jobs.push_back({fmt::format("{} seed {}", to_run[i].first, to_run[i].second), [&, i](int threads) {
+                        const auto& [name, seed] = to_run[i];
+                        const data::Scenario sc = data::load_scenario(name);
+                        const auto dir = run_dir(sc, seed);
+                        std::fprintf(stderr, "validate: running %s seed %d on %d thread%s\n", name.c_str(), seed, threads,
+                                     threads == 1 ? "" : "s");
+                        data::RunControl control;
+                        if (tty) {
+                          control.progress = [](std::string_view phase, double t, double t_end, std::size_t n, double wall) {
+                            std::fprintf(stderr, "\r  %s t = %.3f s of %.3g s, %zu particles, %.0f s   ", std::string(phase).c_str(),
+                                         t, t_end, n, wall);
+                          };
+                        }
+                        const auto run = data::run_scenario(sc, static_cast<std::uint64_t>(seed), threads, control);
+                        if (tty) std::fprintf(stderr, "\n");
+                        reports::Provenance prov{fmt::format("rampart simulate {} --seed {} --out {}", name, seed, dir.string()),
+                                                 sc.name, sc.origin, reports::fnv1a64_hex(sc.text)};
+                        ran[i] = reports::write_simulation_outputs(dir, sc, run, prov);
+                        std::fprintf(stderr, "validate: %s seed %d done (%.0f s)\n", name.c_str(), seed, run.wall_s);
+                      }});
+    }
+    runner.run_all(jobs);
+    for (std::size_t i = 0; i < to_run.size(); ++i) cache[to_run[i]] = std::move(ran[i]);
+  };
   const auto summary = [&](const std::string& name, int seed) -> nlohmann::json { return cache.at({name, seed}); };
   bool all_pass = true;
   for (const auto* row : selected) {
+    run_row(*row);
     const auto result = reports::evaluate_validation_row(*row, summary, command_line());
     std::filesystem::create_directories(o.results);
     data::write_file_atomically(std::filesystem::path(o.results) / (row->case_name + ".json"), result.dump(1) + "\n");
