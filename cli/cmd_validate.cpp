@@ -153,14 +153,10 @@ int run_validate(const ValidateOptions& o) {
       return std::string();  // a scenario that no longer loads: its row's other checks still say it
     }
   };
-  data::write_file_atomically(o.doc, reports::validation_markdown(plan, o.results, checksum_now));
+  const auto table = reports::validation_markdown(plan, o.results, checksum_now);
+  data::write_file_atomically(o.doc, table.markdown);
   std::printf("wrote %s\n", o.doc.c_str());
-  for (const auto& row : plan) {
-    const auto text = data::read_file_if_readable(std::filesystem::path(o.results) / (row.case_name + ".json"));
-    if (!text) continue;
-    const auto why = reports::stale_reasons(row, nlohmann::json::parse(*text), checksum_now);
-    if (!why.empty()) std::printf("stale: %s: %s\n", row.case_name.c_str(), fmt::format("{}", fmt::join(why, "; ")).c_str());
-  }
+  for (const auto& [name, why] : table.stale) std::printf("stale: %s: %s\n", name.c_str(), fmt::format("{}", fmt::join(why, "; ")).c_str());
   return all_pass ? ok : validation_miss;
 }
 

@@ -123,6 +123,7 @@ file(WRITE ${work}/validation-tiny.toml "[[row]]\ncase = \"tiny\"\nscenario = \"
 rampart_cli_test(validate-plan-with-path 0 "tiny \\(3 seeds\\): pass.*h_flow_over_d +≥ 1.5 +at least .* met +pass"
   PRESENT validation-tiny-runs/tiny/seed-3/summary.json
   ARGS validate --plan validation-tiny.toml --runs validation-tiny-runs --results validation-tiny-results --doc validation-tiny.md --threads 2)
+rampart_cli_test(validate-table-only-with-rows 2 "--rows excludes --table-only" ARGS validate --table-only --rows flume-a)
 rampart_cli_test(validate-plan-unknown-key 2 "validation-plan-typo.toml:6: row.checks.sdev: unknown key; allowed in .row.checks.: key, mean"
   ARGS validate --plan ${CMAKE_CURRENT_SOURCE_DIR}/validation-plan-typo.toml --list)
 rampart_cli_test(validate-plan-bad-seeds 2 "validation-plan-bad-seeds.toml:4: row.seeds: must be a number, not the string .three."

@@ -102,6 +102,8 @@ TEST_CASE("the embedded validation plan names its scenarios, and a bad plan is a
                        doctest::Contains("p.toml:4: row.checks.key \"F[a]\": allowed: a summary key, or a list key with an index"), InputError);
   CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "checks = [ { value = 1.0 } ]\n", "p.toml"),
                        doctest::Contains("p.toml:4: [row.checks]: a check needs key"), InputError);
+  CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "checks = [ { key = \"F\", min = \"4\" } ]\n", "p.toml"),
+                       doctest::Contains("p.toml:4: row.checks.min: must be a number, not the string \"4\""), InputError);
   CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "checks = [ { key = \"F\", value = \"1\" } ]\n", "p.toml"),
                        doctest::Contains("p.toml:4: row.checks.value: must be a number, not the string \"1\""), InputError);
   CHECK_THROWS_WITH_AS(data::parse_validation_plan(row + "seed = 3\nchecks = [ { key = \"F\", value = 1.0, rel_tol = 0.1 } ]\n", "p.toml"),
@@ -133,9 +135,12 @@ TEST_CASE("a row's result is marked stale when its scenario, seeds or targets ch
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "a.json") << result.dump();
-  const auto fresh = reports::validation_markdown(plan, dir, same);
+  const auto fresh = reports::validation_markdown(plan, dir, same).markdown;
   CHECK(fresh.find("stale") == std::string::npos);
-  const auto stale = reports::validation_markdown(plan, dir, ref_edited);
+  const auto table = reports::validation_markdown(plan, dir, ref_edited);
+  const auto& stale = table.markdown;
+  REQUIRE(table.stale.size() == 1);
+  CHECK(table.stale[0].first == "a");
   CHECK(stale.find("| **MISS** (stale) |") != std::string::npos);
   CHECK(stale.find("- a: scenario text changed since the runs: ref (runs x, file now y).") != std::string::npos);
   std::filesystem::remove_all(dir);

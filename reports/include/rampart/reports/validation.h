@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,9 +27,14 @@ using ChecksumProvider = std::function<std::string(const std::string& scenario)>
 std::vector<std::string> stale_reasons(const data::ValidationRow& row, const nlohmann::json& result,
                                        const ChecksumProvider& checksum_now);
 
+struct ValidationTable {
+  std::string markdown;
+  std::vector<std::pair<std::string, std::vector<std::string>>> stale;  // case, stale_reasons
+};
+
 // The Markdown table for all rows of the plan: rows with a result file in results_dir show
 // it, the others say they have not been run; a stale result is marked and says why.
-std::string validation_markdown(const std::vector<data::ValidationRow>& plan, const std::filesystem::path& results_dir,
-                                const ChecksumProvider& checksum_now);
+ValidationTable validation_markdown(const std::vector<data::ValidationRow>& plan, const std::filesystem::path& results_dir,
+                                    const ChecksumProvider& checksum_now);
 
 }  // namespace rampart::reports
