@@ -171,7 +171,6 @@ ValidationTable validation_markdown(const std::vector<data::ValidationRow>& plan
       "[validation-notes.md](validation-notes.md).\n\n"
       "| case | quantity | target | tolerance | Rampart mean ± sd (seeds) | deviation | result |\n"
       "|---|---|---|---|---|---|---|\n";
-  std::string stale_md;
   std::string runs_md = "\n## Runs\n\n| case | source of the target | seeds | run time (wall, all runs) | date | version |\n|---|---|---|---|---|---|\n";
   for (const auto& row : plan) {
     const auto file = results_dir / (row.case_name + ".json");
@@ -188,10 +187,7 @@ ValidationTable validation_markdown(const std::vector<data::ValidationRow>& plan
       throw InputError(fmt::format("{}: not a validation result: {}", file.string(), e.what()));
     }
     const auto why = stale_reasons(row, r, checksum_now);
-    if (!why.empty()) {
-      stale_md += fmt::format("- {}: {}.\n", row.case_name, fmt::join(why, "; "));
-      table.stale.push_back({row.case_name, why});
-    }
+    if (!why.empty()) table.stale.push_back({row.case_name, why});
     for (const auto& c : r["checks"]) {
       const std::string value = c["mean"].is_null() ? "not computed"
                                                     : fmt::format("{} ± {} ({})", num(c["mean"].get<double>()),
@@ -205,9 +201,10 @@ ValidationTable validation_markdown(const std::vector<data::ValidationRow>& plan
                            r["seeds"].get<int>(), r["run_wall_s"].get<double>(), r["date"].get<std::string>(),
                            r["rampart_version"].get<std::string>());
   }
-  if (!stale_md.empty()) {
+  if (!table.stale.empty()) {
     md += "\n**Stale rows** — their results no longer stand for the row as it is now; rerun them with\n"
-          "`rampart validate --rows CASE`:\n\n" + stale_md;
+          "`rampart validate --rows CASE`:\n\n";
+    for (const auto& [name, why] : table.stale) md += fmt::format("- {}: {}.\n", name, fmt::join(why, "; "));
   }
   table.markdown = md + runs_md;
   return table;
