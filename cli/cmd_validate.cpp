@@ -79,8 +79,9 @@ int run_validate(const ValidateOptions& o) {
   // Row by row, so each row's result is written as soon as its runs are done.
   const auto run_row = [&](const data::ValidationRow& row) {
     std::vector<std::pair<std::string, int>> to_run;
+    std::map<std::string, data::Scenario> loaded;  // read once, shared read-only by the row's jobs
     for (const auto& name : row.scenarios()) {
-      const data::Scenario sc = data::load_scenario(name);
+      const data::Scenario& sc = loaded.emplace(name, data::load_scenario(name)).first->second;
       const std::string checksum = reports::fnv1a64_hex(sc.text);
       for (int seed = 1; seed <= row.seeds; ++seed) {
         const auto key = std::make_pair(name, seed);
@@ -108,7 +109,7 @@ int run_validate(const ValidateOptions& o) {
     for (std::size_t i = 0; i < to_run.size(); ++i) {
       jobs.push_back({fmt::format("{} seed {}", to_run[i].first, to_run[i].second), [&, i](int threads) {
                         const auto& [name, seed] = to_run[i];
-                        const data::Scenario sc = data::load_scenario(name);
+                        const data::Scenario& sc = loaded.at(name);
                         const auto dir = run_dir(sc, seed);
                         std::fprintf(stderr, "validate: running %s seed %d on %d thread%s\n", name.c_str(), seed, threads,
                                      threads == 1 ? "" : "s");
