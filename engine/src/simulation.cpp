@@ -46,21 +46,56 @@ Vec3 rotate(const Quat& q, const Vec3& v) {
 
 Vec3 rotate_back(const Quat& q, const Vec3& v) { return rotate({q[0], -q[1], -q[2], -q[3]}, v); }
 
-// World angular velocity of a body of orientation q: ω = R·I⁻¹·Rᵀ·L.
-Vec3 omega_at(const Quat& q, const Vec3& L, const Vec3& inv_inertia) {
-  const Vec3 lb = rotate_back(q, L);
-  return rotate(q, {lb.x * inv_inertia.x, lb.y * inv_inertia.y, lb.z * inv_inertia.z});
+// R(q) as a row-major matrix, principal frame → world: built once per clump and orientation, it
+// turns a vector in 15 operations where the quaternion form takes 30.
+Rotation rotation_of(const Quat& q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return {1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z),       2.0 * (x * z + w * y),
+          2.0 * (x * y + w * z),       1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),
+          2.0 * (x * z - w * y),       2.0 * (y * z + w * x),       1.0 - 2.0 * (x * x + y * y)};
 }
 
-Vec3 clump_omega(const Clumps& c, std::size_t k) { return omega_at(c.q[k], c.L[k], c.inv_inertia[k]); }
+Vec3 times(const Rotation& r, const Vec3& v) {
+  return {r[0] * v.x + r[1] * v.y + r[2] * v.z, r[3] * v.x + r[4] * v.y + r[5] * v.z, r[6] * v.x + r[7] * v.y + r[8] * v.z};
+}
 
-// q turned about the world axis of w by |w|·h.
+Vec3 transpose_times(const Rotation& r, const Vec3& v) {
+  return {r[0] * v.x + r[3] * v.y + r[6] * v.z, r[1] * v.x + r[4] * v.y + r[7] * v.z, r[2] * v.x + r[5] * v.y + r[8] * v.z};
+}
+
+// World angular velocity of a body of orientation R: ω = R·I⁻¹·Rᵀ·L.
+Vec3 omega_at(const Rotation& r, const Vec3& L, const Vec3& inv_inertia) {
+  const Vec3 lb = transpose_times(r, L);
+  return times(r, {lb.x * inv_inertia.x, lb.y * inv_inertia.y, lb.z * inv_inertia.z});
+}
+
+Vec3 clump_omega(const Clumps& c, std::size_t k) { return omega_at(c.rot[k], c.L[k], c.inv_inertia[k]); }
+
+// q turned about the world axis of w by a = |w|·h: q' = (cos(a/2), ŵ·sin(a/2)) ⊗ q. A step turns a
+// clump by about 1e-4 rad, so below a/2 = 0.01 the cosine and sin(a/2)/a come from their Taylor
+// series (the first terms left out are below 1e-21, far under the rounding of a double), which
+// needs neither the trigonometric functions nor the norm's square root; larger turns take them.
 Quat turned(const Quat& q, const Vec3& w, double h) {
-  const double angle = norm(w) * h;
-  if (!(angle > 0.0)) return q;
-  const Vec3 axis = w * (1.0 / norm(w));
-  const double sh = std::sin(0.5 * angle);
-  return quat_normalized(quat_mul({std::cos(0.5 * angle), axis.x * sh, axis.y * sh, axis.z * sh}, q));
+  const double theta2 = 0.25 * dot(w, w) * h * h;  // (a/2)²
+  if (!(theta2 > 0.0)) return q;
+  double c, s_over_a;
+  if (theta2 < 1e-4) {
+    c = 1.0 - theta2 * (1.0 / 2.0 - theta2 * (1.0 / 24.0 - theta2 * (1.0 / 720.0 - theta2 * (1.0 / 40320.0))));
+    s_over_a = 0.5 * (1.0 - theta2 * (1.0 / 6.0 - theta2 * (1.0 / 120.0 - theta2 * (1.0 / 5040.0))));
+  } else {
+    const double theta = std::sqrt(theta2);
+    c = std::cos(theta);
+    s_over_a = std::sin(theta) / (2.0 * theta);
+  }
+  const double k = s_over_a * h;  // ŵ·sin(a/2) = w·h·sin(a/2)/a
+  const Quat t = quat_mul({c, w.x * k, w.y * k, w.z * k}, q);
+  // The product of two unit quaternions is off unit length by rounding only: n² = 1 + ε with ε
+  // about 1e-16, where one Newton step for 1/√n² from 1, (3 − n²)/2, is exact to 3ε²/8 — no
+  // square root or division. Anything further off takes the full normalisation.
+  const double n2 = t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3];
+  if (std::abs(n2 - 1.0) > 1e-8) return quat_normalized(t);
+  const double inv = 0.5 * (3.0 - n2);
+  return {t[0] * inv, t[1] * inv, t[2] * inv, t[3] * inv};
 }
 
 // Bins a mesh's triangles on a grid over its box, cells the mean size of a triangle's box (at
@@ -186,8 +221,8 @@ std::string Simulation::State::instability(const std::string& cause) const {
 
 void Simulation::State::kick_clumps(double h) {
   // Velocity-Verlet half kick of each clump from the sum of its members' contact forces and
-  // torques (about the centre of mass) plus its weight; the angular momentum is kept in the
-  // world frame, so the kick needs no frame change.
+  // torques (about the centre of mass, with the lever arms the forces were computed at) plus its
+  // weight; the angular momentum is kept in the world frame, so the kick needs no frame change.
   auto& c = clumps;
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t k = 0; k < c.size(); ++k) {
@@ -197,40 +232,50 @@ void Simulation::State::kick_clumps(double h) {
       const std::size_t i = index_of_id[id];
       const Vec3 fi{p.fx[i], p.fy[i], p.fz[i]};
       f += fi;
-      t += Vec3{p.tx[i], p.ty[i], p.tz[i]} + cross(Vec3{p.x[i], p.y[i], p.z[i]} - c.x[k], fi);
+      t += Vec3{p.tx[i], p.ty[i], p.tz[i]} + cross(c.arm[id - c.first_member_id], fi);
     }
     c.v[k] += f * (h / c.mass[k]);
     c.L[k] += t * h;
   }
 }
 
-void Simulation::State::move_clump_members(bool positions) {
+int Simulation::State::move_clump_members(bool positions, double moved_limit2) {
   // With positions: drift the centre, and turn the orientation over the step with the angular
   // momentum the half kick left (the drift of the splitting, torque-free), by the explicit
   // midpoint rule on the rotation group: a trial half turn by ω(q)·dt/2, then the whole turn
   // from q by the ω of that trial orientation (Crouch & Grossman 1993, second order; exact for a
   // spherical top, whose ω does not depend on q). Then place the members. Always: give the
-  // members the rigid-body velocity v + ω × r and spin ω.
+  // members the rigid-body velocity v + ω × r and spin ω. Returns 1 when a member placed has
+  // moved more than √moved_limit2 since the last neighbour rebuild. (Fused with the kick into
+  // one pass over the clumps it ran about 5 % slower on the clump bench, so the two stay apart.)
   auto& c = clumps;
-#pragma omp parallel for num_threads(threads) schedule(static)
+  int moved = 0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(| : moved)
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!c.alive[k]) continue;
     Vec3 w = clump_omega(c, k);
     if (positions) {
       c.x[k] += c.v[k] * dt;
-      const Vec3 w_mid = omega_at(turned(c.q[k], w, 0.5 * dt), c.L[k], c.inv_inertia[k]);
+      const Vec3 w_mid = omega_at(rotation_of(turned(c.q[k], w, 0.5 * dt)), c.L[k], c.inv_inertia[k]);
       c.q[k] = turned(c.q[k], w_mid, dt);
+      c.rot[k] = rotation_of(c.q[k]);
       w = clump_omega(c, k);
     }
     for (std::uint32_t id = c.member_begin[k]; id < c.member_begin[k + 1]; ++id) {
       const std::size_t i = index_of_id[id];
-      const Vec3 r = rotate(c.q[k], c.offset[id - c.first_member_id]);
-      if (positions) p.x[i] = c.x[k].x + r.x, p.y[i] = c.x[k].y + r.y, p.z[i] = c.x[k].z + r.z;
-      const Vec3 v = c.v[k] + cross(w, r);
+      const std::size_t m = id - c.first_member_id;
+      if (positions) {
+        c.arm[m] = times(c.rot[k], c.offset[m]);
+        p.x[i] = c.x[k].x + c.arm[m].x, p.y[i] = c.x[k].y + c.arm[m].y, p.z[i] = c.x[k].z + c.arm[m].z;
+        const double dx = p.x[i] - x_ref[i], dy = p.y[i] - y_ref[i], dz = p.z[i] - z_ref[i];
+        moved |= (dx * dx + dy * dy + dz * dz > moved_limit2) ? 1 : 0;
+      }
+      const Vec3 v = c.v[k] + cross(w, c.arm[m]);
       p.vx[i] = v.x, p.vy[i] = v.y, p.vz[i] = v.z;
       p.wx[i] = w.x, p.wy[i] = w.y, p.wz[i] = w.z;
     }
   }
+  return moved;
 }
 
 Simulation::Simulation(std::unique_ptr<State> s) : s_(std::move(s)) {}
@@ -330,6 +375,7 @@ Simulation Simulation::create(const SimulationSpec& spec, const LawRegistry& reg
     cl.x.push_back(place.position);
     cl.v.push_back(place.velocity);
     cl.q.push_back(q);
+    cl.rot.push_back(rotation_of(q));
     cl.mass.push_back(mass);
     cl.inv_inertia.push_back({1.0 / (mat.density_kg_per_m3 * mp.inertia[0][0]), 1.0 / (mat.density_kg_per_m3 * mp.inertia[1][1]),
                               1.0 / (mat.density_kg_per_m3 * mp.inertia[2][2])});
@@ -341,7 +387,8 @@ Simulation Simulation::create(const SimulationSpec& spec, const LawRegistry& reg
     for (std::size_t k = 0; k < shape.radii.size(); ++k) {
       const std::size_t i = p.size();
       p.resize(i + 1);
-      const Vec3 x = place.position + rotate(q, principal_offsets[place.shape][k]);
+      const Vec3 arm = times(cl.rot.back(), principal_offsets[place.shape][k]);
+      const Vec3 x = place.position + arm;
       p.x[i] = x.x, p.y[i] = x.y, p.z[i] = x.z;
       p.vx[i] = place.velocity.x, p.vy[i] = place.velocity.y, p.vz[i] = place.velocity.z;
       p.r[i] = shape.radii[k];
@@ -351,6 +398,7 @@ Simulation Simulation::create(const SimulationSpec& spec, const LawRegistry& reg
       p.id[i] = static_cast<std::uint32_t>(i);
       p.body[i] = static_cast<std::int32_t>(c);
       cl.offset.push_back(principal_offsets[place.shape][k]);
+      cl.arm.push_back(arm);
       r_min = std::min(r_min, shape.radii[k]);
       r_max = std::max(r_max, shape.radii[k]);
     }
@@ -462,32 +510,23 @@ void Simulation::step(std::uint64_t n_steps) {
     const std::size_t n = p.size();
     const double limit2 = 0.25 * s.skin * s.skin;  // rebuild once a particle has moved half the skin
     int moved = 0;
-#pragma omp parallel for num_threads(s.threads) schedule(static) reduction(| : moved)
+#pragma omp parallel for simd num_threads(s.threads) schedule(static) reduction(| : moved)
     for (std::size_t i = 0; i < n; ++i) {
       p.vx[i] += h * p.fx[i] * p.inv_m[i], p.vy[i] += h * p.fy[i] * p.inv_m[i], p.vz[i] += h * p.fz[i] * p.inv_m[i];
       p.x[i] += s.dt * p.vx[i], p.y[i] += s.dt * p.vy[i], p.z[i] += s.dt * p.vz[i];
       p.wx[i] += h * p.tx[i] * p.inv_I[i], p.wy[i] += h * p.ty[i] * p.inv_I[i], p.wz[i] += h * p.tz[i] * p.inv_I[i];
       const double dx = p.x[i] - s.x_ref[i], dy = p.y[i] - s.y_ref[i], dz = p.z[i] - s.z_ref[i];
-      moved |= (dx * dx + dy * dy + dz * dz > limit2) ? 1 : 0;
+      moved |= (p.body[i] < 0 && dx * dx + dy * dy + dz * dz > limit2) ? 1 : 0;  // members: when placed
     }
     if (s.clumps.size()) {
       s.kick_clumps(h);
-      s.move_clump_members(true);
-      const auto& c = s.clumps;
-      for (std::size_t k = 0; k < c.size() && !moved; ++k) {  // members: positions now exact
-        if (!c.alive[k]) continue;
-        for (std::uint32_t id = c.member_begin[k]; id < c.member_begin[k + 1]; ++id) {
-          const std::size_t i = s.index_of_id[id];
-          const double dx = p.x[i] - s.x_ref[i], dy = p.y[i] - s.y_ref[i], dz = p.z[i] - s.z_ref[i];
-          moved |= (dx * dx + dy * dy + dz * dz > limit2) ? 1 : 0;
-        }
-      }
+      moved |= s.move_clump_members(true, limit2);
     }
     if (moved) s.rebuild_neighbors();
     s.compute_forces();
     const std::size_t m = p.size();
     int bad = 0;
-#pragma omp parallel for num_threads(s.threads) schedule(static) reduction(| : bad)
+#pragma omp parallel for simd num_threads(s.threads) schedule(static) reduction(| : bad)
     for (std::size_t i = 0; i < m; ++i) {
       p.vx[i] += h * p.fx[i] * p.inv_m[i], p.vy[i] += h * p.fy[i] * p.inv_m[i], p.vz[i] += h * p.fz[i] * p.inv_m[i];
       p.wx[i] += h * p.tx[i] * p.inv_I[i], p.wy[i] += h * p.ty[i] * p.inv_I[i], p.wz[i] += h * p.tz[i] * p.inv_I[i];
@@ -495,7 +534,7 @@ void Simulation::step(std::uint64_t n_steps) {
     }
     if (s.clumps.size()) {
       s.kick_clumps(h);
-      s.move_clump_members(false);
+      s.move_clump_members(false, limit2);
     }
     s.t += s.dt;
     ++s.steps;

@@ -50,14 +50,18 @@ struct ProbeState {
 // Rigid clumps: translation of the centre of mass, rotation by a unit quaternion with the
 // angular momentum in the world frame; the member spheres follow (their own 1/m and 1/I are 0,
 // so the sphere integrator leaves them alone).
+using Rotation = std::array<double, 9>;  // row-major 3 × 3
+
 struct Clumps {
   std::vector<Vec3> x, v, L;                  // centre of mass, m; velocity, m/s; angular momentum, kg·m²/s
   std::vector<std::array<double, 4>> q;       // principal frame → world
+  std::vector<Rotation> rot;                  // R(q), kept with q
   std::vector<Vec3> inv_inertia;              // 1/principal moments, 1/(kg·m²)
   std::vector<double> mass;                   // kg
   std::vector<std::uint8_t> alive;            // 0 once the clump has left the domain (its members are deleted)
   std::vector<std::uint32_t> member_begin;    // members of clump c: ids member_begin[c] .. member_begin[c+1]−1
   std::vector<Vec3> offset;                   // per member (by id − first member id): position in the principal frame, m
+  std::vector<Vec3> arm;                      // per member: R·offset, from the centre of mass in the world frame, m
   std::uint32_t first_member_id = 0;
   std::size_t size() const { return x.size(); }
   // A member's share of its clump's mass (each member carries the whole mass for its contacts).
@@ -125,7 +129,7 @@ struct Simulation::State {
   void rebuild_neighbors();        // neighbors.cpp
   void compute_forces();           // contacts.cpp
   std::string instability(const std::string& cause) const;  // simulation.cpp
-  void move_clump_members(bool positions);  // simulation.cpp: members follow their bodies
+  int move_clump_members(bool positions, double moved_limit2);  // simulation.cpp: members follow their bodies
   void kick_clumps(double h);               // simulation.cpp: sums member forces, half kick
 };
 

@@ -117,6 +117,30 @@ TEST_CASE("a flat-bottomed clump slides down an incline at g(sin - mu cos)") {
   CHECK((vx() - v1) / (sim.time_s() - t1) == doctest::Approx(9.81 * (std::sin(theta) - mu * std::cos(theta))).epsilon(0.01));
 }
 
+TEST_CASE("a clump sliding fast on a frictionless base does not start to spin") {
+  // The base's force passes through the centre of a one-sphere clump, so nothing turns it. The
+  // kick's torque must take each force's lever arm where the force was computed: from positions
+  // already drifted by v·dt (as before 2026-12-21) the arm gains v·dt and the normal force a
+  // torque v·dt·W, which spun this clump up to 19.6 rad/s in 0.2 s.
+  SimulationSpec s;
+  s.gravity_mps2 = {0, 0, -9.81};
+  s.material = {rho, E, nu};
+  s.particle_laws = hertz_laws(0.5, 0.0);
+  s.walls = {plane("base", {0, 0, 0}, {0, 0, 1}, hertz_laws(0.5, 0.0))};
+  s.clump_shapes = {{"one", {{0, 0, 0}}, {R}}};
+  s.clumps = {{0, {0, 0, R}, {1, 0, 0, 0}, {5.0, 0, 0}, {}}};
+  s.time_step_s = 1e-5;
+  s.threads = 1;
+  auto sim = Simulation::create(s);
+  sim.advance_to(0.2);
+  const auto& p = sim.particles();
+  REQUIRE(sim.last_step().wall_contacts == 1);
+  CHECK(p.vx[0] == doctest::Approx(5.0).epsilon(1e-6));
+  const double spin = std::sqrt(p.wx[0] * p.wx[0] + p.wy[0] * p.wy[0] + p.wz[0] * p.wz[0]);
+  MESSAGE("spin after 0.2 s: ", spin, " rad/s");
+  CHECK(spin < 1e-6);
+}
+
 TEST_CASE("an asymmetric clump spinning freely after a bounce keeps its kinetic energy") {
   // Three unequal spheres (three different principal moments) dropped obliquely, tilted, onto a
   // base: the bounce sets it tumbling; in free flight without gravity its energy must stay.
