@@ -1,9 +1,10 @@
 // Engine throughput: particle-steps per second and wall time for (a) a settled bed of 10 000
 // spheres, (b) the flume-A flow of SCENARIO.md (62 500 steps of 8000 spheres from the peer's
 // settled packing), each on 1 and 2 threads; (c) the cost per particle-step from 2 000 to
-// 200 000 particles; and the peak memory per particle. A benchmark, not a test.
+// 200 000 particles; (d) clumps: the Jiang–Towhata gravel's four-sphere clumps falling into the
+// reservoir; and the peak memory per particle. A benchmark, not a test.
 //
-//   bench_engine [all|bed|flume|scaling] [--flume-steps N] [--threads N] [--skin M]
+//   bench_engine [all|bed|flume|clumps|scaling] [--flume-steps N] [--threads N] [--skin M]
 //   (--threads N: only that thread count; --skin M: the neighbour skin of the bed and the flume, m)
 #include <sys/resource.h>
 #include <unistd.h>
@@ -139,6 +140,23 @@ int main(int argc, char** argv) {
                   f.size(), peak, f.empty() ? 0.0 : f.back().force.x, sim.particles().size(), sum_x,
                   static_cast<unsigned long long>(sim.last_step().rebuilds), sim.last_step().pair_slots,
                   sim.last_step().pair_contacts);
+    }
+  }
+  if (what == "all" || what == "clumps") {
+    for (int threads : thread_counts) {
+      // The embedded scenario jiang-towhata-L34-H15-a45 as generated (seed 1): its clumps fall and
+      // pack in the reservoir, the phase where their rigid-body kinematics costs most per contact.
+      auto sc = data::load_scenario("jiang-towhata-L34-H15-a45");
+      auto spec = data::build_simulation_spec(sc, 1, threads);
+      auto sim = Simulation::create(spec);
+      const std::uint64_t steps = 20000;
+      const auto t0 = std::chrono::steady_clock::now();
+      sim.step(steps);
+      const double wall = seconds_since(t0);
+      report("jiang-clumps", threads, sim.particles().size(), steps, wall);
+      double sum_x = 0.0;
+      for (std::size_t i = 0; i < sim.particles().size(); ++i) sum_x += sim.particles().x[i] + sim.particles().z[i];
+      std::printf("  jiang-clumps check: member spheres=%zu sum_xz_m=%.17g\n", sim.particles().size(), sum_x);
     }
   }
   if (what == "all" || what == "scaling") {
