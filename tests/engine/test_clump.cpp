@@ -228,6 +228,20 @@ TEST_CASE("a free asymmetric top turns with second-order accuracy in the time st
   CHECK(e1 < 1e-4 * norm(ref));
 }
 
+TEST_CASE("a free top's turn stays second order across the small-angle series' limit") {
+  // Below a half-angle of 0.01 rad a step's turn takes cos and sin from their series, above it
+  // from the functions; at |ω| ≈ 64 rad/s the limit lies between dt = 2e-4 s (series) and 4e-4 s
+  // (functions). A turn that slips at the switch (a wrong factor, a lost term of low order)
+  // would break the fourfold drop of the error there.
+  const double t_end = 0.1;
+  const Vec3 ref = free_top_after(2.5e-6, t_end);
+  double e[4];
+  const double dts[4] = {8e-4, 4e-4, 2e-4, 1e-4};
+  for (int k = 0; k < 4; ++k) e[k] = norm(free_top_after(dts[k], t_end) - ref);
+  MESSAGE("orientation error at dt = 800, 400, 200, 100 us: ", e[0], ", ", e[1], ", ", e[2], ", ", e[3], " m");
+  for (int k = 0; k < 3; ++k) CHECK(e[k] / e[k + 1] == doctest::Approx(4.0).epsilon(0.15));
+}
+
 TEST_CASE("a clump whose centre leaves the domain is deleted whole; the one inside stays") {
   SimulationSpec s;
   s.gravity_mps2 = {0, 0, 0};
