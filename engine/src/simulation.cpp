@@ -248,32 +248,43 @@ int Simulation::State::move_clump_members(bool positions, double moved_limit2) {
   // members the rigid-body velocity v + ω × r and spin ω. Returns 1 when a member placed has
   // moved more than √moved_limit2 since the last neighbour rebuild. (Fused with the kick into
   // one pass over the clumps it ran about 5 % slower on the clump bench, so the two stay apart.)
+  // First the bodies and their members' lever arms, clump by clump:
   auto& c = clumps;
-  int moved = 0;
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(| : moved)
+#pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!c.alive[k]) continue;
-    Vec3 w = clump_omega(c, k);
     if (positions) {
+      const Vec3 w = clump_omega(c, k);
       c.x[k] += c.v[k] * dt;
       const Vec3 w_mid = omega_at(rotation_of(turned(c.q[k], w, 0.5 * dt)), c.L[k], c.inv_inertia[k]);
       c.q[k] = turned(c.q[k], w_mid, dt);
       c.rot[k] = rotation_of(c.q[k]);
-      w = clump_omega(c, k);
-    }
-    for (std::uint32_t id = c.member_begin[k]; id < c.member_begin[k + 1]; ++id) {
-      const std::size_t i = index_of_id[id];
-      const std::size_t m = id - c.first_member_id;
-      if (positions) {
+      for (std::uint32_t m = c.member_begin[k] - c.first_member_id; m < c.member_begin[k + 1] - c.first_member_id; ++m) {
         c.arm[m] = times(c.rot[k], c.offset[m]);
-        p.x[i] = c.x[k].x + c.arm[m].x, p.y[i] = c.x[k].y + c.arm[m].y, p.z[i] = c.x[k].z + c.arm[m].z;
-        const double dx = p.x[i] - x_ref[i], dy = p.y[i] - y_ref[i], dz = p.z[i] - z_ref[i];
-        moved |= (dx * dx + dy * dy + dz * dz > moved_limit2) ? 1 : 0;
       }
-      const Vec3 v = c.v[k] + cross(w, c.arm[m]);
-      p.vx[i] = v.x, p.vy[i] = v.y, p.vz[i] = v.z;
-      p.wx[i] = w.x, p.wy[i] = w.y, p.wz[i] = w.z;
     }
+    c.w[k] = clump_omega(c, k);
+  }
+  // then the members, in the particles' order (by cell), so that each thread writes its own
+  // stretch of the particle arrays: written clump by clump, two threads wrote members that sit
+  // side by side in the arrays, on each other's cache lines (on the clump bench at two threads
+  // the placement took 3.4 s of CPU this way against 4.7 s; the same bits either way).
+  int moved = 0;
+  const std::size_t n = p.size();
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(| : moved)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t k = p.body[i];
+    if (k < 0 || !c.alive[k]) continue;
+    const std::size_t m = p.id[i] - c.first_member_id;
+    if (positions) {
+      p.x[i] = c.x[k].x + c.arm[m].x, p.y[i] = c.x[k].y + c.arm[m].y, p.z[i] = c.x[k].z + c.arm[m].z;
+      const double dx = p.x[i] - x_ref[i], dy = p.y[i] - y_ref[i], dz = p.z[i] - z_ref[i];
+      moved |= (dx * dx + dy * dy + dz * dz > moved_limit2) ? 1 : 0;
+    }
+    const Vec3 w = c.w[k];
+    const Vec3 v = c.v[k] + cross(w, c.arm[m]);
+    p.vx[i] = v.x, p.vy[i] = v.y, p.vz[i] = v.z;
+    p.wx[i] = w.x, p.wy[i] = w.y, p.wz[i] = w.z;
   }
   return moved;
 }
@@ -382,6 +393,7 @@ Simulation Simulation::create(const SimulationSpec& spec, const LawRegistry& reg
     // L = R·I·Rᵀ·ω from the initial spin.
     const Vec3 wb = rotate_back(q, place.angular_velocity);
     cl.L.push_back(rotate(q, {wb.x / cl.inv_inertia.back().x, wb.y / cl.inv_inertia.back().y, wb.z / cl.inv_inertia.back().z}));
+    cl.w.push_back(place.angular_velocity);
     cl.alive.push_back(1);
     cl.member_begin.push_back(static_cast<std::uint32_t>(p.size()));
     for (std::size_t k = 0; k < shape.radii.size(); ++k) {

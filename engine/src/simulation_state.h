@@ -54,6 +54,7 @@ using Rotation = std::array<double, 9>;  // row-major 3 × 3
 
 struct Clumps {
   std::vector<Vec3> x, v, L;                  // centre of mass, m; velocity, m/s; angular momentum, kg·m²/s
+  std::vector<Vec3> w;                        // angular velocity, rad/s, from L after each kick
   std::vector<std::array<double, 4>> q;       // principal frame → world
   std::vector<Rotation> rot;                  // R(q), kept with q
   std::vector<Vec3> inv_inertia;              // 1/principal moments, 1/(kg·m²)
