@@ -189,6 +189,34 @@ TEST_CASE("clumps inserted at random settle into a deposit whose weight is their
   CHECK(sim.kinetic_energy_J() < 1e-6);
 }
 
+TEST_CASE("clumps falling into a pile move the same bit for bit on 1, 2 and 3 threads") {
+  // The members are placed in the particles' order, each thread its own stretch of the arrays,
+  // and the clumps are kicked and turned each by one thread: no sum may depend on the split.
+  const auto shape = wu2016_clump(R, 1.5);
+  const auto member_positions = [&](int threads) {
+    SimulationSpec s;
+    s.material = {rho, E, nu};
+    s.particle_laws = hertz_laws(0.5, 0.4);
+    const double L = 0.04;
+    s.walls = {plane("base", {0, 0, 0}, {0, 0, 1}, hertz_laws(0.5, 0.4)), plane("x0", {0, 0, 0}, {1, 0, 0}, hertz_laws(0.5, 0)),
+               plane("x1", {L, 0, 0}, {-1, 0, 0}, hertz_laws(0.5, 0)), plane("y0", {0, 0, 0}, {0, 1, 0}, hertz_laws(0.5, 0)),
+               plane("y1", {0, L, 0}, {0, -1, 0}, hertz_laws(0.5, 0))};
+    s.clump_shapes = {shape};
+    s.clumps = insert_random_clumps({0, 0, 0}, {L, L, 0.1}, shape, 0, 60, 3);
+    s.time_step_s = 2e-5;
+    s.threads = threads;
+    auto sim = Simulation::create(s);
+    sim.advance_to(0.2);  // the fall and the first impacts on the base and on each other
+    const auto& p = sim.particles();
+    std::vector<double> x(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) x[p.id[i]] = p.x[i] + 2.0 * p.y[i] + 3.0 * p.z[i] + p.wx[i] + p.wy[i] + p.wz[i];
+    return x;
+  };
+  const auto one = member_positions(1);
+  CHECK(one == member_positions(2));
+  CHECK(one == member_positions(3));
+}
+
 namespace {
 // The asymmetric three-sphere clump spinning freely (no gravity, nothing to touch) until t_end
 // with time step dt: returns member 0's offset from member 1 (the orientation, seen in the world).
