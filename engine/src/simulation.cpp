@@ -37,17 +37,8 @@ Quat quat_normalized(const Quat& q) {
   return {q[0] / n, q[1] / n, q[2] / n, q[3] / n};
 }
 
-// R(q)·v = v + 2w(u × v) + 2u × (u × v), u the vector part.
-Vec3 rotate(const Quat& q, const Vec3& v) {
-  const Vec3 u{q[1], q[2], q[3]};
-  const Vec3 t = cross(u, v) * 2.0;
-  return v + t * q[0] + cross(u, t);
-}
-
-Vec3 rotate_back(const Quat& q, const Vec3& v) { return rotate({q[0], -q[1], -q[2], -q[3]}, v); }
-
 // R(q) as a row-major matrix, principal frame → world: built once per clump and orientation, it
-// turns a vector in 15 operations where the quaternion form takes 30.
+// turns a vector in 15 operations where the quaternion form, v + 2w(u × v) + 2u × (u × v), takes 30.
 Rotation rotation_of(const Quat& q) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
   return {1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z),       2.0 * (x * z + w * y),
@@ -368,7 +359,7 @@ Simulation Simulation::create(const SimulationSpec& spec, const LawRegistry& reg
     const Eigen::Quaterniond qa(axes);
     principal.push_back(quat_normalized({qa.w(), qa.x(), qa.y(), qa.z()}));
     std::vector<Vec3> offs;
-    for (const auto& c : shape.centres) offs.push_back(rotate_back(principal.back(), c - mp.centre_m));
+    for (const auto& c : shape.centres) offs.push_back(transpose_times(rotation_of(principal.back()), c - mp.centre_m));
     principal_offsets.push_back(std::move(offs));
     MassProperties scaled = mp;
     for (int a = 0; a < 3; ++a) scaled.inertia[a][a] = eig.eigenvalues()[a];  // principal moments, m⁵
@@ -391,8 +382,8 @@ Simulation Simulation::create(const SimulationSpec& spec, const LawRegistry& reg
     cl.inv_inertia.push_back({1.0 / (mat.density_kg_per_m3 * mp.inertia[0][0]), 1.0 / (mat.density_kg_per_m3 * mp.inertia[1][1]),
                               1.0 / (mat.density_kg_per_m3 * mp.inertia[2][2])});
     // L = R·I·Rᵀ·ω from the initial spin.
-    const Vec3 wb = rotate_back(q, place.angular_velocity);
-    cl.L.push_back(rotate(q, {wb.x / cl.inv_inertia.back().x, wb.y / cl.inv_inertia.back().y, wb.z / cl.inv_inertia.back().z}));
+    const Vec3 wb = transpose_times(cl.rot.back(), place.angular_velocity);
+    cl.L.push_back(times(cl.rot.back(), {wb.x / cl.inv_inertia.back().x, wb.y / cl.inv_inertia.back().y, wb.z / cl.inv_inertia.back().z}));
     cl.w.push_back(place.angular_velocity);
     cl.alive.push_back(1);
     cl.member_begin.push_back(static_cast<std::uint32_t>(p.size()));

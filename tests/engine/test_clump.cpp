@@ -166,8 +166,10 @@ TEST_CASE("an asymmetric clump spinning freely after a bounce keeps its kinetic 
   CHECK(sim.kinetic_energy_J() + sim.rotational_energy_J() == doctest::Approx(e0).epsilon(1e-3));
 }
 
-TEST_CASE("clumps inserted at random settle into a deposit whose weight is theirs") {
-  const auto shape = wu2016_clump(R, 1.5);  // Wu et al.'s clump 4
+namespace {
+// 60 of Wu et al.'s clump 4 inserted at random orientations (seed 3) into a 4 cm × 4 cm box.
+SimulationSpec clumps_in_a_box(int threads) {
+  const auto shape = wu2016_clump(R, 1.5);
   SimulationSpec s;
   s.material = {rho, E, nu};
   s.particle_laws = hertz_laws(0.5, 0.4);
@@ -177,10 +179,17 @@ TEST_CASE("clumps inserted at random settle into a deposit whose weight is their
              plane("y1", {0, L, 0}, {0, -1, 0}, hertz_laws(0.5, 0))};
   s.clump_shapes = {shape};
   s.clumps = insert_random_clumps({0, 0, 0}, {L, L, 0.1}, shape, 0, 60, 3);
-  REQUIRE(s.clumps.size() == 60);
   s.time_step_s = 2e-5;
+  s.threads = threads;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("clumps inserted at random settle into a deposit whose weight is theirs") {
+  auto s = clumps_in_a_box(2);
+  REQUIRE(s.clumps.size() == 60);
   s.wall_sample_interval_s = 0.02;
-  s.threads = 2;
+  const auto shape = s.clump_shapes[0];
   auto sim = Simulation::create(s);
   CHECK(sim.particles().size() == 240);
   sim.advance_to(0.8);
@@ -192,20 +201,8 @@ TEST_CASE("clumps inserted at random settle into a deposit whose weight is their
 TEST_CASE("clumps falling into a pile move the same bit for bit on 1, 2 and 3 threads") {
   // The members are placed in the particles' order, each thread its own stretch of the arrays,
   // and the clumps are kicked and turned each by one thread: no sum may depend on the split.
-  const auto shape = wu2016_clump(R, 1.5);
-  const auto member_positions = [&](int threads) {
-    SimulationSpec s;
-    s.material = {rho, E, nu};
-    s.particle_laws = hertz_laws(0.5, 0.4);
-    const double L = 0.04;
-    s.walls = {plane("base", {0, 0, 0}, {0, 0, 1}, hertz_laws(0.5, 0.4)), plane("x0", {0, 0, 0}, {1, 0, 0}, hertz_laws(0.5, 0)),
-               plane("x1", {L, 0, 0}, {-1, 0, 0}, hertz_laws(0.5, 0)), plane("y0", {0, 0, 0}, {0, 1, 0}, hertz_laws(0.5, 0)),
-               plane("y1", {0, L, 0}, {0, -1, 0}, hertz_laws(0.5, 0))};
-    s.clump_shapes = {shape};
-    s.clumps = insert_random_clumps({0, 0, 0}, {L, L, 0.1}, shape, 0, 60, 3);
-    s.time_step_s = 2e-5;
-    s.threads = threads;
-    auto sim = Simulation::create(s);
+  const auto member_positions = [](int threads) {
+    auto sim = Simulation::create(clumps_in_a_box(threads));
     sim.advance_to(0.2);  // the fall and the first impacts on the base and on each other
     const auto& p = sim.particles();
     std::vector<double> x(p.size());
