@@ -83,6 +83,13 @@ Simulation poured_bed(std::size_t n, int threads, double skin_m = 0.0015) {
   return sim;
 }
 
+// The sum of the positions (x + z) tells two builds' trajectories apart to the last bit.
+double position_checksum(const Simulation& sim) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) sum += sim.particles().x[i] + sim.particles().z[i];
+  return sum;
+}
+
 void report(const char* name, int threads, std::size_t particles, std::uint64_t steps, double wall_s) {
   const double rate = static_cast<double>(particles) * static_cast<double>(steps) / wall_s;
   std::printf("%-28s threads=%d particles=%zu steps=%llu wall_s=%.2f Mparticle_steps_per_s=%.2f ns_per_particle_step=%.1f\n",
@@ -132,12 +139,9 @@ int main(int argc, char** argv) {
       const auto& f = sim.wall_samples(sim.wall("barrier"));
       double peak = 0;
       for (const auto& s : f) peak = std::max(peak, s.force.x);
-      // The sum of the positions tells two builds' trajectories apart to the last bit.
-      double sum_x = 0.0;
-      for (std::size_t i = 0; i < sim.particles().size(); ++i) sum_x += sim.particles().x[i] + sim.particles().z[i];
       std::printf("  flume-a check: barrier samples=%zu peak_Fx_N=%.3f final_Fx_N=%.3f particles_left=%zu sum_xz_m=%.17g "
                   "neighbour_rebuilds=%llu pair_slots=%zu pair_contacts=%zu\n",
-                  f.size(), peak, f.empty() ? 0.0 : f.back().force.x, sim.particles().size(), sum_x,
+                  f.size(), peak, f.empty() ? 0.0 : f.back().force.x, sim.particles().size(), position_checksum(sim),
                   static_cast<unsigned long long>(sim.last_step().rebuilds), sim.last_step().pair_slots,
                   sim.last_step().pair_contacts);
     }
@@ -154,9 +158,7 @@ int main(int argc, char** argv) {
       sim.step(steps);
       const double wall = seconds_since(t0);
       report("jiang-clumps", threads, sim.particles().size(), steps, wall);
-      double sum_x = 0.0;
-      for (std::size_t i = 0; i < sim.particles().size(); ++i) sum_x += sim.particles().x[i] + sim.particles().z[i];
-      std::printf("  jiang-clumps check: member spheres=%zu sum_xz_m=%.17g\n", sim.particles().size(), sum_x);
+      std::printf("  jiang-clumps check: member spheres=%zu sum_xz_m=%.17g\n", sim.particles().size(), position_checksum(sim));
     }
   }
   if (what == "all" || what == "scaling") {
