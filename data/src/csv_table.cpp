@@ -77,8 +77,12 @@ std::optional<std::size_t> CsvTable::find_column(std::string_view name) const {
 
 std::size_t CsvTable::column(std::string_view name) const {
   if (auto c = find_column(name)) return *c;
-  throw InputError(fmt::format("{}:{}: missing column '{}'; the header has: {}", source_, header_line_, name,
-                               fmt::join(header_, ",")));
+  // A spreadsheet export with another separator reads as one column named after the whole header.
+  const bool other_separator =
+      header_.size() == 1 && (header_.front().find(';') != std::string::npos || header_.front().find('\t') != std::string::npos);
+  throw InputError(fmt::format("{}:{}: missing column '{}'; the header has: {}{}", source_, header_line_, name,
+                               fmt::join(header_, ","),
+                               other_separator ? " (one column: fields must be separated by commas, not ';' or tabs)" : ""));
 }
 
 std::string CsvTable::where(std::size_t row, std::size_t col) const {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <rampart/data/atomic_file.h>
 #include <rampart/data/csv_table.h>
+#include <rampart/design/signal.h>
 #include <rampart/design/similitude.h>
 #include <rampart/engine/error.h>
 #include <nlohmann/json.hpp>
@@ -25,9 +26,7 @@ double check_times(const CsvTable& t, std::size_t col, const std::vector<double>
     }
     d.push_back(ts[i] - ts[i - 1]);
   }
-  std::vector<double> sorted = d;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-  const double median = sorted[sorted.size() / 2];
+  const double median = design::median(d);
   for (std::size_t i = 0; i < d.size(); ++i) {
     if (d[i] > 1.5 * median) {
       throw InputError(fmt::format("{}: a gap of {:.6g} s before t_s {} (the record is sampled every {:.6g} s); allowed: a "

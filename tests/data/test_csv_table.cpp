@@ -35,4 +35,8 @@ TEST_CASE("CSV errors name file, line and column, the value and what is allowed"
   CHECK(message_of([] { CsvTable::parse("", "empty.csv"); }).find("empty.csv: no header") != std::string::npos);
   CHECK(message_of([&] { t.column("v_mps"); }).find("missing column 'v_mps'") != std::string::npos);
   CHECK(message_of([] { CsvTable::parse("a,,b\n", "h.csv"); }).find("h.csv:1:3") != std::string::npos);
+  // A semicolon export: the message says why no column matched.
+  const auto semi = CsvTable::parse("t_s;F_total_N\n0.001;1\n", "semi.csv");
+  CHECK(message_of([&] { semi.column("t_s"); }).find("separated by commas") != std::string::npos);
+  CHECK(message_of([&] { t.column("v_mps"); }).find("separated by commas") == std::string::npos);
 }
