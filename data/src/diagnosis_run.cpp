@@ -28,8 +28,6 @@ std::string unit_text(const std::string& unit) { return unit == "-" || unit.empt
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 // No feature left out of the fit's χ² (the jackknife leaves one out at a time).
 constexpr std::size_t none_left_out = std::numeric_limits<std::size_t>::max();
-// How far a signature measured at one probe value is extrapolated, in probe steps.
-constexpr double max_signature_extrapolation = 1.5;
 
 // Every wall group and the particles: a mechanism that is a property of the grains acts at
 // walls too, as LIGGGHTS applies rolling resistance and restitution to every contact.
@@ -724,7 +722,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   }
   // The best variant of each mechanism name (a name may have several sub-models) and its entry.
   std::map<std::string, std::pair<std::size_t, CandidateResult>> best_variant;
-  for (const auto& v : variants) {
+  const auto screen = [&](const Variant& v) {
     const auto& mech = lib[v.mechanism];
     CandidateResult c;
     c.mechanism = mech.name, c.parameter = mech.parameter, c.unit = mech.unit;
@@ -738,19 +736,56 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
     for (std::size_t i = 0; i < S.size(); ++i) c.signature_z.push_back(sigma[i] > 0.0 ? S[i] / sigma[i] : nan);
     // The amplitude runs from the scenario's value towards this probe only (a = 1 at the probe),
-    // up to the bound on that side: the other side has its own probe.
-    // A signature is measured at one value and responses are not linear: it is trusted out to
-    // 1.5 steps (the confirmation and the fit explore with runs), and never past the bound.
+    // up to the cap of design::signature_amplitude_cap: the other side has its own probe.
     const double step = c.probe - c.nominal;
-    const double a_max = mech.discrete ? 1.0 : std::min(max_signature_extrapolation, ((step > 0 ? c.hi : c.lo) - c.nominal) / step);
-    c.fit = design::fit_signature(dz, c.signature_z, 0.0, a_max, 1);
+    c.fit = design::fit_signature(dz, c.signature_z, 0.0, design::signature_amplitude_cap(c.nominal, c.probe, c.lo, c.hi, mech.discrete), 1);
     c.parameter_estimate = c.nominal + c.fit.amplitude * step;
     if (mech.discrete) c.parameter_estimate = c.fit.amplitude >= 0.5 ? c.probe : c.nominal;
     c.delta_chi2 = c.fit.chi2_none - c.fit.chi2;
     c.model = mech.what;
+    return c;
+  };
+  const auto keep_if_better = [&](const Variant& v, CandidateResult c) {
     const std::string name = c.mechanism;  // the key before c is moved
     const auto it = best_variant.find(name);
     if (it == best_variant.end() || c.fit.aic < it->second.second.fit.aic) best_variant[name] = {v.mechanism, std::move(c)};
+  };
+  for (const auto& v : variants) keep_if_better(v, screen(v));
+  // A signature that wants more than 1.5 probe steps is not screened but bounded: beyond its
+  // probe the response need not be linear, and its χ² at the cap says little about the value the
+  // recording asks for. Such a cheap, continuous candidate (an effect of 3σ or more) is probed
+  // once more at the cap, the first probe's step and a half, and screened from there too; the
+  // better of its two signatures by the information criterion stands. Why: a LIGGGHTS recording
+  // with particle friction 0.8 (0.4 in flume-A) screened its probe at 0.6 up to the cap 0.7 at
+  // χ² 295 and ranked sixth, cohesion was fitted — yet two Rampart seeds at 0.8 reproduce that
+  // recording (20 ms peak 8.39–8.46 N against 8.26 N, deposit 0.140–0.141 m against 0.138 m, the
+  // peak read late on the plateau at 1.08–1.18 s against 1.12 s), where at 0.6 the front's spike
+  // still tops the plateau. Not under a run budget, as the confirmation's ties.
+  // At most `reprobe_capped` of them, the best by their χ² at the cap: on the LIGGGHTS peer
+  // recordings four or five reached it, most far behind the best.
+  if (o.budget_runs == 0 && o.reprobe_capped > 0) {
+    std::vector<std::pair<double, Variant>> capped;
+    for (const auto& [name, entry] : best_variant) {
+      const auto& mech = lib[entry.first];
+      const auto& c = entry.second;
+      if (mech.discrete || mech.cost_factor >= 2.0 || c.delta_chi2 < 9.0) continue;
+      if (const auto at = design::reprobe_value(c.nominal, c.probe, c.lo, c.hi, c.fit.amplitude)) capped.push_back({c.fit.chi2, {entry.first, *at}});
+    }
+    std::stable_sort(capped.begin(), capped.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Variant> further;
+    for (std::size_t k = 0; k < capped.size() && static_cast<int>(k) < o.reprobe_capped; ++k) further.push_back(capped[k].second);
+    if (!further.empty()) {
+      std::vector<Request> rq;
+      std::vector<std::string> what;
+      for (const auto& v : further) {
+        rq.push_back({v.mechanism, v.probe, o.signature_seeds});
+        what.push_back(fmt::format("{} at {:.4g}", lib[v.mechanism].name, v.probe));
+      }
+      ensure(rq);
+      for (const auto& v : further) keep_if_better(v, screen(v));
+      out.notes.push_back(fmt::format("signatures: probed again at the cap of 1.5 probe steps, which the first probe's screening reached: {}",
+                                      fmt::join(what, ", ")));
+    }
   }
   std::vector<std::size_t> order;  // library entries, best first
   for (const auto& [name, entry] : best_variant) {
@@ -1264,9 +1299,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       const auto& c = out.candidates[r];
       if (c.mechanism == best.name) continue;
       const auto& mech = lib[order[r]];
-      const double step = c.probe - c.nominal;
-      const double a_max = mech.discrete ? 1.0 : std::min(max_signature_extrapolation, ((step > 0 ? c.hi : c.lo) - c.nominal) / step);
-      const auto f = design::fit_signature(dz_after, c.signature_z, 0.0, a_max, 1);
+      const auto f = design::fit_signature(dz_after, c.signature_z, 0.0, design::signature_amplitude_cap(c.nominal, c.probe, c.lo, c.hi, mech.discrete), 1);
       if (mech.discrete && f.amplitude < 0.5) continue;
       if (f.chi2_none - f.chi2 >= 9.0 && (!second || f.aic < second_fit.aic)) second = r, second_fit = f;
     }

@@ -508,4 +508,19 @@ bool screening_out_of_reach(double chi2, double chi2_best) {
   return chi2 - 3.0 * (screening_chi2_sd(chi2) + screening_chi2_sd(chi2_best)) > chi2_best + 9.0;
 }
 
+double signature_amplitude_cap(double nominal, double probe, double lo, double hi, bool discrete) {
+  if (discrete) return 1.0;
+  const double step = probe - nominal;
+  if (step == 0.0) return 0.0;
+  return std::min(max_signature_extrapolation, ((step > 0 ? hi : lo) - nominal) / step);
+}
+
+std::optional<double> reprobe_value(double nominal, double probe, double lo, double hi, double amplitude) {
+  const double step = probe - nominal;
+  if (step == 0.0) return std::nullopt;
+  const double to_bound = ((step > 0 ? hi : lo) - nominal) / step;
+  if (to_bound <= max_signature_extrapolation || amplitude < max_signature_extrapolation * (1.0 - 1e-9)) return std::nullopt;
+  return nominal + max_signature_extrapolation * step;
+}
+
 }  // namespace rampart::design

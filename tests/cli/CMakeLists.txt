@@ -193,6 +193,12 @@ set_tests_properties(cli:diagnose-make-recording cli:diagnose-make-control PROPE
 rampart_cli_test(diagnose-concealed-rolling 0 "rank +mechanism.*1 +rolling_resistance +rolling_friction = .*verdict: explained.*wrote diag-rolling/diagnosis.json"
   PRESENT diag-rolling/diagnosis.json PRESENT_REGEX "the seeds scatter more at the fitted value than at the scenario's"
   ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-rolling --threads 2 --quiet --run-cache diag-cache)
+# A signature whose screening reached its 1.5-step cap is probed again there (on the tiny flume: air drag).
+add_test(NAME cli:diagnose-reprobe-at-cap
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
+          "-DREGEX=probed again at the cap of 1.5 probe steps, which the first probe's screening reached: [a-z_]+ at [-+0-9.e]+"
+          "-DWORK=${work}" -P ${run})
+set_tests_properties(cli:diagnose-reprobe-at-cap PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
 # The control shares the run cache: its ensemble is the concealed case's (same scenario, seeds 1–5).
 rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)

@@ -318,3 +318,20 @@ TEST_CASE("a feature without scatter at the scenario's value: its scatter grows 
   CHECK(std::isnan(design::scatter_grown_from({{0.9, 5.0, 1}}, 0.0, 0.5)));
   CHECK(std::isnan(design::scatter_grown_from({}, 0.0, 0.5)));
 }
+
+TEST_CASE("a signature is extrapolated 1.5 probe steps, and probed again where its screening reached that cap") {
+  // Particle friction on flume-A: 0.4 in the scenario, probed at 0.6, bounds 0–1.5.
+  CHECK(design::signature_amplitude_cap(0.4, 0.6, 0.0, 1.5) == doctest::Approx(1.5));
+  CHECK(design::reprobe_value(0.4, 0.6, 0.0, 1.5, 1.5) == doctest::Approx(0.7));
+  CHECK_FALSE(design::reprobe_value(0.4, 0.6, 0.0, 1.5, 1.2));  // below the cap: screened, not bounded
+  // Downwards (restitution 0.5 probed at 0.25, bounds 0–1): the cap is 0.125.
+  CHECK(design::reprobe_value(0.5, 0.25, 0.0, 1.0, 1.5) == doctest::Approx(0.125));
+  // The bound nearer than the cap limits the amplitude instead, and nothing is probed again.
+  CHECK(design::signature_amplitude_cap(0.4, 0.6, 0.0, 0.65) == doctest::Approx(1.25));
+  CHECK_FALSE(design::reprobe_value(0.4, 0.6, 0.0, 0.65, 1.25));
+  CHECK_FALSE(design::reprobe_value(0.4, 0.6, 0.0, 0.7, 1.5));  // the cap sits on the bound
+  // A discrete mechanism is its probe or nothing; a probe at the nominal value has no step.
+  CHECK(design::signature_amplitude_cap(0.0, 1.0, 0.0, 1.0, true) == 1.0);
+  CHECK(design::signature_amplitude_cap(0.4, 0.4, 0.0, 1.5) == 0.0);
+  CHECK_FALSE(design::reprobe_value(0.4, 0.4, 0.0, 1.5, 1.5));
+}

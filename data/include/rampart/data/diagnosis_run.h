@@ -44,6 +44,7 @@ struct DiagnosisOptions {
   int signature_seeds = 1;    // per candidate, paired with the first ensemble seeds
   int confirm_candidates = 3; // the best of the screening, each re-run at its estimate to rank them by real runs
   int confirm_tied = 3;       // more cheap candidates confirmed when their screening Δχ² is within 9 of the best's
+  int reprobe_capped = 3;     // cheap signatures probed again at their 1.5-step cap when the screening reached it
   int refine_steps = 1;       // search steps for each confirmed rival that removes at least half the best's misfit
   int refine_more_steps = 2;  // further steps, each only for a rival whose surrogate minimum lies below the leader's run
   int fit_evaluations = 2;    // surrogate steps of the fit, each with signature_seeds + 1 seeds

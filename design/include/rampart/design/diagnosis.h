@@ -187,4 +187,15 @@ std::optional<double> next_search_value(std::vector<double> values_run, const Mi
 double screening_chi2_sd(double chi2);
 bool screening_out_of_reach(double chi2, double chi2_best);
 
+// How far a signature measured at `probe` (from the scenario's `nominal`) is extrapolated, as
+// its amplitude a (a = 1 at the probe): 1.5 probe steps — responses are not linear, and the
+// confirmation and the fit explore beyond with runs — and never past the bound [lo, hi] on the
+// probe's side. A discrete mechanism (probe or nothing) is capped at 1.
+double signature_amplitude_cap(double nominal, double probe, double lo, double hi, bool discrete = false);
+inline constexpr double max_signature_extrapolation = 1.5;
+// Where to probe again when a continuous signature's fitted amplitude reached the 1.5-step cap
+// (not the bound): nominal + 1.5·(probe − nominal). Nothing when the amplitude stayed below the
+// cap, the bound is as near as the cap, or the probe is the nominal.
+std::optional<double> reprobe_value(double nominal, double probe, double lo, double hi, double amplitude);
+
 }  // namespace rampart::design
