@@ -547,6 +547,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     return v;
   };
   std::vector<double> var_t = instant_variance(ens.totals, out.before_mean_N);
+  // The noise of a mean of a few seeds of a mechanism that makes the runs scatter more than the
+  // ensemble does (cohesion at 43 000 J/m³ scattered the deposit of two seeds by 2.7 %, the
+  // ensemble by 1 %): each feature's and each instant's seed scatter, where larger than the band's.
+  struct MeanNoise {
+    std::vector<double> feature_sd, var_t;
+  };
   // The residual windows of the force history: sample t is in window w when
   // w·window_s < t_s ≤ (w+1)·window_s (the first sample, at 0, in none).
   std::vector<int> window_of(n, -1);
@@ -593,7 +599,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   };
   const auto chi2_against = [&](const std::vector<double>& target_features, const std::vector<double>& target_N,
                                 const std::vector<double>& means, const std::vector<double>& series, double k,
-                                const std::vector<double>& own_sd, std::size_t left_out, double* variance = nullptr) {
+                                const std::vector<double>& own_sd, std::size_t left_out, double* variance = nullptr,
+                                const MeanNoise* mean_noise = nullptr) {
     double s = 0.0, var = 0.0;
     const auto add = [&](double term, double q) {
       s += term;
@@ -604,7 +611,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       const double sd = sd_for(i, own_sd);
       const double floor = design::resolution_floor(means[i]);
       const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
-      add((target_features[i] - means[i]) * (target_features[i] - means[i]) / v, sd * sd / k / v);
+      double sm = sd;  // the scatter of the seeds behind the mean
+      if (mean_noise && i < mean_noise->feature_sd.size() && std::isfinite(mean_noise->feature_sd[i])) sm = std::max(sd, mean_noise->feature_sd[i]);
+      add((target_features[i] - means[i]) * (target_features[i] - means[i]) / v, sm * sm / k / v);
     }
     if (left_out != means.size()) {
       std::vector<double> r2(windows, 0.0), b2(windows, 0.0), m2(windows, 0.0);
@@ -613,7 +622,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         const auto w = static_cast<std::size_t>(window_of[t]);
         r2[w] += (target_N[t] - series[t]) * (target_N[t] - series[t]);
         b2[w] += var_t[t] * (1.0 + 1.0 / k) + out.noise_sd_N * out.noise_sd_N;
-        m2[w] += var_t[t] / k;
+        m2[w] += (mean_noise && t < mean_noise->var_t.size() ? std::max(var_t[t], mean_noise->var_t[t]) : var_t[t]) / k;
       }
       for (std::size_t w = 0; w < windows; ++w) {
         if (b2[w] > 0.0) add(r2[w] / b2[w], m2[w] / b2[w]);
@@ -682,6 +691,20 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   const auto seed_scatter = [&](const std::vector<std::vector<design::Feature>>& features) {
     if (features.size() < 2) return std::vector<double>(out.before.size(), nan);
     return sd_of_compared(design::feature_stats(features));
+  };
+  // The standard deviation of a point's χ² from the noise of its seeds' means: chi2_against's
+  // variance with the point's own seed scatter where it exceeds the ensemble's (two seeds or
+  // more; with fewer, the ensemble's).
+  const auto chi2_sd_at = [&](const Point& p, std::vector<double> own_sd) {
+    MeanNoise noise;
+    if (p.features.size() >= 2) {
+      noise.feature_sd = seed_scatter(p.features);
+      noise.var_t = instant_variance(p.totals, design::mean_series(p.totals));
+    }
+    double var = 0.0;
+    chi2_against(rec_values, out.recording_N, column_means(p.features), design::mean_series(p.totals),
+                 static_cast<double>(p.features.size()), own_sd, none_left_out, &var, &noise);
+    return std::sqrt(var);
   };
   // A scatter-free feature's scatter at value x of mechanism m (design::scatter_grown_from, over
   // the mechanism's values run); the other features NaN: they keep the ensemble's.
@@ -998,6 +1021,58 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                         "search before ranking (more steps while the surrogate puts one below the leader): {}",
                                         contenders.size(), fmt::join(moved, "; ")));
       }
+      // 2d. Ties: a confirmed χ² of signature_seeds + 1 seeds carries those seeds' noise, the
+      // more where the mechanism makes the runs scatter. A LIGGGHTS recording with sjkr cohesion
+      // 50 000 J/m³: cohesion screened best (χ² 16.7 against particle friction's 114), its two
+      // seeds at 43 100 scored 76.9 (their deposits 2.7 % apart, the ensemble's scatter 1 %),
+      // particle friction's two at 0.978 scored 48.5, and particle friction was fitted. A cheap
+      // contender whose χ² lies within 2 s.d. of the difference from the leader's is not told
+      // from it by those seeds: both get seeds up to `tie_seeds` at their standing values and
+      // are scored there, on those seeds alone (the best of several few-seed values is biased low).
+      if (o.tie_seeds > o.signature_seeds + 1 && contenders.size() >= 2) {
+        const auto standing = [&](std::size_t r) -> const Point& { return point_of(order[r], *out.candidates[r].confirmed_value); };
+        const auto sd_of = [&](std::size_t r) { return chi2_sd_at(standing(r), own_scatter(order[r], standing(r).p)); };
+        std::size_t lead = contenders.front();
+        for (const auto r : contenders) {
+          if (*out.candidates[r].confirmed_chi2 < *out.candidates[lead].confirmed_chi2) lead = r;
+        }
+        const double lead_chi2 = *out.candidates[lead].confirmed_chi2, lead_sd = sd_of(lead);
+        std::vector<std::size_t> tied;
+        std::vector<std::string> before;
+        for (const auto r : contenders) {
+          if (r == lead || costly(r)) continue;
+          const double sd = sd_of(r);
+          if (design::chi2_within_noise(lead_chi2, lead_sd, *out.candidates[r].confirmed_chi2, sd, 0.0)) {
+            tied.push_back(r);
+            before.push_back(fmt::format("{} {:.4g} ± {:.3g}", out.candidates[r].mechanism, *out.candidates[r].confirmed_chi2, sd));
+          }
+        }
+        if (!tied.empty()) {
+          run.phase = "ties";
+          if (!costly(lead)) tied.insert(tied.begin(), lead);
+          std::vector<Request> rq;
+          for (const auto r : tied) rq.push_back({order[r], standing(r).p, o.tie_seeds});
+          ensure(rq);
+          std::vector<std::string> after;
+          for (const auto r : tied) {
+            auto& c = out.candidates[r];
+            const Point& pt = standing(r);
+            c.confirmed_chi2 = chi2_at(pt, own_scatter(order[r], pt.p));
+            c.confirmed_seeds = static_cast<int>(pt.features.size());
+            after.push_back(fmt::format("{} {:.4g} at {:.4g}", c.mechanism, *c.confirmed_chi2, pt.p));
+          }
+          out.notes.push_back(fmt::format("ties: within 2 s.d. of the difference from the leader, {} ({:.4g} ± {:.3g}): {}; with {} seeds each: {}",
+                                          out.candidates[lead].mechanism, lead_chi2, lead_sd,
+                                          fmt::join(before, ", "), o.tie_seeds, fmt::join(after, ", ")));
+        }
+      }
+    }
+    // Each confirmed χ²'s noise, for the rivals below.
+    for (std::size_t r = 0; r < out.candidates.size(); ++r) {
+      auto& c = out.candidates[r];
+      if (!c.confirmed_value) continue;
+      const Point& pt = point_of(order[r], *c.confirmed_value);
+      c.confirmed_chi2_sd = chi2_sd_at(pt, own_scatter(order[r], pt.p));
     }
     rank_by([](const CandidateResult& c) {
       return c.confirmed_chi2 ? *c.confirmed_chi2 + 2.0 : std::numeric_limits<double>::infinity();
@@ -1369,24 +1444,27 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       out.improvement_significant ? " (significant)" : " (not significant)", o.z_threshold,
       out.unexplained_features.empty() ? std::string("none") : fmt::format("{}", fmt::join(out.unexplained_features, ", ")));
   // Rivals: other candidates whose best confirmation or refinement run came within Δχ² 9 (3σ) of
-  // the best one's: the recording does not tell them from the one fitted.
+  // the best one's, or within 2 s.d. of the difference where the seeds' noise is larger: the
+  // recording does not tell them from the one fitted.
   std::vector<std::string> rivals;
   {
-    double best_confirmed = std::numeric_limits<double>::infinity();
+    const CandidateResult* best_confirmed = nullptr;
     for (const auto& c : out.candidates) {
-      if (c.confirmed_chi2) best_confirmed = std::min(best_confirmed, *c.confirmed_chi2);
+      if (c.confirmed_chi2 && (!best_confirmed || *c.confirmed_chi2 < *best_confirmed->confirmed_chi2)) best_confirmed = &c;
     }
     for (const auto& c : out.candidates) {
-      if (c.confirmed_chi2 && c.mechanism != best.name && *c.confirmed_chi2 < best_confirmed + 9.0) {
+      if (!c.confirmed_chi2 || c.mechanism == best.name) continue;
+      if (design::chi2_within_noise(*best_confirmed->confirmed_chi2, best_confirmed->confirmed_chi2_sd.value_or(0.0), *c.confirmed_chi2,
+                                    c.confirmed_chi2_sd.value_or(0.0), 9.0)) {
         rivals.push_back(fmt::format("{} (confirmed χ² {:.3g})", c.mechanism, *c.confirmed_chi2));
       }
     }
   }
   if (out.improvement_significant && !rivals.empty()) {
     out.summary += fmt::format(" Caution: {} {} the recording about as well as {} (the best confirmed runs within Δχ² 9 of each "
-                               "other); this recording does not tell them apart.",
+                               "other, or within their seeds' noise); this recording does not tell them apart.",
                                fmt::join(rivals, ", "), rivals.size() == 1 ? "explains" : "explain", best.name);
-    out.notes.push_back(fmt::format("rivals within Δχ² 9 of the best confirmed run: {}", fmt::join(rivals, ", ")));
+    out.notes.push_back(fmt::format("rivals within Δχ² 9 (or 2 s.d. of the seeds' noise) of the best confirmed run: {}", fmt::join(rivals, ", ")));
   }
   // A mismatch in the features alone (a probe's velocity, the deposit) leaves the force history
   // at its floor: the fit may bring every feature back without a misfit to remove there, and with
@@ -1412,7 +1490,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
           "before, {:.3g} N after, floor {:.3g} N), so the verdict stays unexplained{}.",
           out.rmse_before_N, *out.rmse_after_N, out.rmse_floor_N,
           rivals.empty() ? std::string()
-                         : fmt::format("; within Δχ² 9 of the best confirmed run the features are explained about as well by {}",
+                         : fmt::format("; within Δχ² 9 (or the seeds' noise) of the best confirmed run the features are explained about as well by {}",
                                        fmt::join(rivals, ", ")));
     }
   }

@@ -504,6 +504,10 @@ std::optional<double> next_search_value(std::vector<double> xs, const MisfitMini
 
 double screening_chi2_sd(double chi2) { return 2.0 * std::sqrt(2.0 * std::max(0.0, chi2)); }
 
+bool chi2_within_noise(double best, double best_sd, double other, double other_sd, double margin) {
+  return other - best < std::max(margin, 2.0 * std::hypot(best_sd, other_sd));
+}
+
 bool screening_out_of_reach(double chi2, double chi2_best) {
   return chi2 - 3.0 * (screening_chi2_sd(chi2) + screening_chi2_sd(chi2_best)) > chi2_best + 9.0;
 }

@@ -86,6 +86,7 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
                      {"aic", json_number(c.fit.aic)},
                      {"confirmed_value", c.confirmed_value ? json_number(*c.confirmed_value) : ordered_json(nullptr)},
                      {"confirmed_chi2", c.confirmed_chi2 ? json_number(*c.confirmed_chi2) : ordered_json(nullptr)},
+                     {"confirmed_chi2_sd", c.confirmed_chi2_sd ? json_number(*c.confirmed_chi2_sd) : ordered_json(nullptr)},
                      {"confirmed_seeds", c.confirmed_seeds},
                      {"signature_z", sz}});
   }

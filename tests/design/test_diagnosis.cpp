@@ -258,6 +258,17 @@ TEST_CASE("the fit's surrogate: features linear between evaluations, the minimum
   CHECK(seen_sd.empty());
 }
 
+TEST_CASE("chi2_within_noise: a gap inside 2 s.d. of the difference, or inside the margin, is a tie") {
+  // A LIGGGHTS cohesion recording: particle friction's two seeds scored 48.5 ± 15.1, cohesion's
+  // 76.9 ± 10.0; the gap of 28.4 lies inside 2·√(15.1² + 10²) = 36.2 (with four seeds each:
+  // cohesion 45.5, particle friction 129.8).
+  CHECK(design::chi2_within_noise(48.5, 15.1, 76.9, 10.0, 0.0));
+  CHECK_FALSE(design::chi2_within_noise(48.5, 5.0, 76.9, 6.0, 0.0));  // 2·7.8 = 15.6 < 28.4
+  CHECK(design::chi2_within_noise(48.5, 1.0, 56.0, 1.0, 9.0));        // inside the margin
+  CHECK_FALSE(design::chi2_within_noise(48.5, 1.0, 58.0, 1.0, 9.0));
+  CHECK(design::chi2_within_noise(48.5, 0.0, 40.0, 0.0, 0.0));        // below the best: a tie too
+}
+
 TEST_CASE("a costly candidate is left unconfirmed only when its screening is out of reach of the best") {
   // One paired seed: s.d. 2·√(2χ²); χ² 50 scatters by 20.
   CHECK(design::screening_chi2_sd(50.0) == doctest::Approx(20.0));

@@ -47,6 +47,7 @@ struct DiagnosisOptions {
   int reprobe_capped = 3;     // cheap signatures probed again at their 1.5-step cap when the screening reached it
   int refine_steps = 1;       // search steps for each confirmed rival that removes at least half the best's misfit
   int refine_more_steps = 2;  // further steps, each only for a rival whose surrogate minimum lies below the leader's run
+  int tie_seeds = 4;          // seeds at the standing values of the leader and of a contender within 2 s.d. of its χ²
   int fit_evaluations = 2;    // surrogate steps of the fit, each with signature_seeds + 1 seeds
   int verify_seeds = 5;       // the fitted model's ensemble
   bool try_pairs = true;      // a second mechanism when the first leaves features outside the band (verify_seeds runs)
@@ -73,6 +74,7 @@ struct CandidateResult {
   // Confirmation: the candidate re-run at its estimate (clamped to the bounds), its misfit
   // against the recording by the fit's χ² (features and force windows); unset when not confirmed.
   std::optional<double> confirmed_value, confirmed_chi2;
+  std::optional<double> confirmed_chi2_sd;  // its noise from the seeds' scatter behind the means
   int confirmed_seeds = 0;
   int rank = 0;
 };

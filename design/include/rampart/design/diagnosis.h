@@ -187,6 +187,11 @@ std::optional<double> next_search_value(std::vector<double> values_run, const Mi
 double screening_chi2_sd(double chi2);
 bool screening_out_of_reach(double chi2, double chi2_best);
 
+// Whether a run's χ² (other ± other_sd) is not told from the best one's (best ± best_sd): it lies
+// less than max(margin, 2 s.d. of their difference) above it, the s.d.s of independent seeds
+// combined in quadrature. The s.d.s come from the seeds' own scatter behind each mean.
+bool chi2_within_noise(double best, double best_sd, double other, double other_sd, double margin);
+
 // How far a signature measured at `probe` (from the scenario's `nominal`) is extrapolated, as
 // its amplitude a (a = 1 at the probe): 1.5 probe steps — responses are not linear, and the
 // confirmation and the fit explore beyond with runs — and never past the bound [lo, hi] on the
