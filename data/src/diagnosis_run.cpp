@@ -950,6 +950,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       }
     }
     confirm(still_open);
+    // The noise of rank r's confirmed χ², at its standing value (chi2_sd_at).
+    const auto noise_of = [&](std::size_t r) {
+      const Point& pt = point_of(order[r], *out.candidates[r].confirmed_value);
+      return chi2_sd_at(pt, own_scatter(order[r], pt.p));
+    };
     // 2c. Refinement: a confirmed value is the linear screening's estimate, and where the response
     // is not linear it lies off the candidate's own minimum, so the ranking would set one candidate
     // near its best against another far from it (a LIGGGHTS recording with sjkr cohesion 25 000
@@ -1031,7 +1036,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       // are scored there, on those seeds alone (the best of several few-seed values is biased low).
       if (o.tie_seeds > o.signature_seeds + 1 && contenders.size() >= 2) {
         const auto standing = [&](std::size_t r) -> const Point& { return point_of(order[r], *out.candidates[r].confirmed_value); };
-        const auto sd_of = [&](std::size_t r) { return chi2_sd_at(standing(r), own_scatter(order[r], standing(r).p)); };
+        const auto sd_of = [&](std::size_t r) { return *(out.candidates[r].confirmed_chi2_sd = noise_of(r)); };
         std::size_t lead = contenders.front();
         for (const auto r : contenders) {
           if (*out.candidates[r].confirmed_chi2 < *out.candidates[lead].confirmed_chi2) lead = r;
@@ -1058,6 +1063,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
             auto& c = out.candidates[r];
             const Point& pt = standing(r);
             c.confirmed_chi2 = chi2_at(pt, own_scatter(order[r], pt.p));
+            c.confirmed_chi2_sd = noise_of(r);
             c.confirmed_seeds = static_cast<int>(pt.features.size());
             after.push_back(fmt::format("{} {:.4g} at {:.4g}", c.mechanism, *c.confirmed_chi2, pt.p));
           }
@@ -1067,12 +1073,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         }
       }
     }
-    // Each confirmed χ²'s noise, for the rivals below.
+    // Each confirmed χ²'s noise, for the rivals below (the ties' contenders have theirs).
     for (std::size_t r = 0; r < out.candidates.size(); ++r) {
-      auto& c = out.candidates[r];
-      if (!c.confirmed_value) continue;
-      const Point& pt = point_of(order[r], *c.confirmed_value);
-      c.confirmed_chi2_sd = chi2_sd_at(pt, own_scatter(order[r], pt.p));
+      if (out.candidates[r].confirmed_value && !out.candidates[r].confirmed_chi2_sd) out.candidates[r].confirmed_chi2_sd = noise_of(r);
     }
     rank_by([](const CandidateResult& c) {
       return c.confirmed_chi2 ? *c.confirmed_chi2 + 2.0 : std::numeric_limits<double>::infinity();
