@@ -696,14 +696,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // variance with the point's own seed scatter where it exceeds the ensemble's (two seeds or
   // more; with fewer, the ensemble's).
   const auto chi2_sd_at = [&](const Point& p, std::vector<double> own_sd) {
+    const auto mean = design::mean_series(p.totals);
     MeanNoise noise;
-    if (p.features.size() >= 2) {
-      noise.feature_sd = seed_scatter(p.features);
-      noise.var_t = instant_variance(p.totals, design::mean_series(p.totals));
-    }
+    if (p.features.size() >= 2) noise.feature_sd = seed_scatter(p.features), noise.var_t = instant_variance(p.totals, mean);
     double var = 0.0;
-    chi2_against(rec_values, out.recording_N, column_means(p.features), design::mean_series(p.totals),
-                 static_cast<double>(p.features.size()), own_sd, none_left_out, &var, &noise);
+    chi2_against(rec_values, out.recording_N, column_means(p.features), mean, static_cast<double>(p.features.size()), own_sd,
+                 none_left_out, &var, &noise);
     return std::sqrt(var);
   };
   // A scatter-free feature's scatter at value x of mechanism m (design::scatter_grown_from, over
@@ -950,11 +948,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       }
     }
     confirm(still_open);
-    // The noise of rank r's confirmed χ², at its standing value (chi2_sd_at).
-    const auto noise_of = [&](std::size_t r) {
-      const Point& pt = point_of(order[r], *out.candidates[r].confirmed_value);
-      return chi2_sd_at(pt, own_scatter(order[r], pt.p));
-    };
+    // Rank r's runs at its confirmed value, and the noise of its confirmed χ² there (chi2_sd_at).
+    const auto standing = [&](std::size_t r) -> const Point& { return point_of(order[r], *out.candidates[r].confirmed_value); };
+    const auto noise_of = [&](std::size_t r) { return chi2_sd_at(standing(r), own_scatter(order[r], standing(r).p)); };
     // 2c. Refinement: a confirmed value is the linear screening's estimate, and where the response
     // is not linear it lies off the candidate's own minimum, so the ranking would set one candidate
     // near its best against another far from it (a LIGGGHTS recording with sjkr cohesion 25 000
@@ -1035,7 +1031,6 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       // from it by those seeds: both get seeds up to `tie_seeds` at their standing values and
       // are scored there, on those seeds alone (the best of several few-seed values is biased low).
       if (o.tie_seeds > o.signature_seeds + 1 && contenders.size() >= 2) {
-        const auto standing = [&](std::size_t r) -> const Point& { return point_of(order[r], *out.candidates[r].confirmed_value); };
         const auto sd_of = [&](std::size_t r) { return *(out.candidates[r].confirmed_chi2_sd = noise_of(r)); };
         std::size_t lead = contenders.front();
         for (const auto r : contenders) {
