@@ -749,13 +749,17 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     c.mechanism = mech.name, c.parameter = mech.parameter, c.unit = mech.unit;
     c.nominal = mech.nominal, c.probe = v.probe, c.lo = mech.lo, c.hi = mech.hi;
     const Point& pt = point_of(v.mechanism, v.probe);
+    // Every seed run at the probe, each paired with its ensemble twin (a weak signature may have
+    // more than signature_seeds, below).
     std::vector<double> S(dz.size(), 0.0);
-    for (int k = 0; k < o.signature_seeds; ++k) {
-      const auto& fc = pt.features[static_cast<std::size_t>(k)];
-      const auto& fn = ens.features[static_cast<std::size_t>(k)];
-      for (std::size_t i = 0; i < S.size(); ++i) S[i] += (fc[i].value - fn[i].value) / o.signature_seeds;
+    const std::size_t seeds = std::min(pt.features.size(), ens.features.size());
+    for (std::size_t k = 0; k < seeds; ++k) {
+      const auto& fc = pt.features[k];
+      const auto& fn = ens.features[k];
+      for (std::size_t i = 0; i < S.size(); ++i) S[i] += (fc[i].value - fn[i].value) / static_cast<double>(seeds);
     }
     for (std::size_t i = 0; i < S.size(); ++i) c.signature_z.push_back(sigma[i] > 0.0 ? S[i] / sigma[i] : nan);
+    c.signature_seeds = static_cast<int>(seeds);
     // The amplitude runs from the scenario's value towards this probe only (a = 1 at the probe),
     // up to the cap of design::signature_amplitude_cap: the other side has its own probe.
     const double step = c.probe - c.nominal;
@@ -772,6 +776,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     if (it == best_variant.end() || c.fit.aic < it->second.second.fit.aic) best_variant[name] = {v.mechanism, std::move(c)};
   };
   for (const auto& v : variants) keep_if_better(v, screen(v));
+  std::vector<Variant> screened = variants;  // every probe screened, the re-probes below included
   // A signature that wants more than 1.5 probe steps is not screened but bounded: beyond its
   // probe the response need not be linear, and its χ² at the cap says little about the value the
   // recording asks for. Such a cheap, continuous candidate (an effect of 3σ or more) is probed
@@ -804,8 +809,43 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       }
       ensure(rq);
       for (const auto& v : further) keep_if_better(v, screen(v));
+      screened.insert(screened.end(), further.begin(), further.end());
       out.notes.push_back(fmt::format("signatures: probed again at the cap of 1.5 probe steps, which the first probe's screening reached: {}",
                                       fmt::join(what, ", ")));
+    }
+  }
+  // A weak signature beside its seeds' noise (design::signature_needs_replicate) is measured
+  // again with replicate_seeds seeds before the ranking: one seed of basal friction 0.6 read the
+  // deposit +3.0σ (three more: −1.8, −1.2, +0.4σ) and screened the LIGGGHTS recording of basal
+  // friction 0.6 to 0.46 and sixth, never run. The noise of a paired difference is taken as of
+  // independent seeds, 2·s²/k (pairing buys little: step 2's note in docs/diagnosis.md). Cheap,
+  // continuous candidates only; not under a run budget.
+  if (o.budget_runs == 0 && o.replicate_seeds > o.signature_seeds) {
+    std::vector<Variant> weak;
+    std::vector<std::string> what;
+    for (const auto& v : screened) {
+      const auto& mech = lib[v.mechanism];
+      if (mech.discrete || mech.cost_factor >= 2.0) continue;
+      const std::size_t k = std::min(point_of(v.mechanism, v.probe).features.size(), ens.features.size());
+      if (k == 0 || k >= static_cast<std::size_t>(o.replicate_seeds)) continue;
+      const CandidateResult c = screen(v);
+      std::vector<double> noise_var(sigma.size(), nan);
+      for (std::size_t i = 0; i < sigma.size(); ++i) {
+        if (sigma[i] > 0.0) noise_var[i] = 2.0 * sd_f[i] * sd_f[i] / static_cast<double>(k) / (sigma[i] * sigma[i]);
+      }
+      if (design::signature_needs_replicate(c.signature_z, noise_var, dz, design::signature_amplitude_cap(c.nominal, c.probe, c.lo, c.hi))) {
+        weak.push_back(v);
+        what.push_back(fmt::format("{} at {:.4g}", mech.name, v.probe));
+      }
+    }
+    if (!weak.empty()) {
+      std::vector<Request> rq;
+      for (const auto& v : weak) rq.push_back({v.mechanism, v.probe, o.replicate_seeds});
+      ensure(rq);
+      best_variant.clear();
+      for (const auto& v : screened) keep_if_better(v, screen(v));
+      out.notes.push_back(fmt::format("signatures: weak beside one seed's noise where they could explain the deviation, measured with {} seeds: {}",
+                                      o.replicate_seeds, fmt::join(what, ", ")));
     }
   }
   std::vector<std::size_t> order;  // library entries, best first
@@ -1422,10 +1462,18 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   const double excess_after = *out.rmse_after_N * *out.rmse_after_N - out.rmse_floor_N * out.rmse_floor_N;
   if (excess_before > 0.0) out.improvement = 1.0 - excess_after / excess_before;
   // Significant: at least half the misfit above the floor removed (the test asks three
-  // quarters), and fewer features outside the band than before.
+  // quarters), and fewer features outside the band than before — where there was a misfit above
+  // the floor to remove: a force history that scored no worse than the model's own seeds do
+  // against the mean of the others (the floor + 2 s.d. of those scores) holds no evidence either
+  // way, and the share is then noise over noise (a LIGGGHTS recording with basal friction 0.55:
+  // RMSE 0.480 N before against a floor of 0.478 N, "1122 % removed").
+  const double seed_score_sd = design::leave_one_out_rmse_sd(ens.totals);
+  const double at_floor_N = out.rmse_floor_N + 2.0 * seed_score_sd;
+  const bool history_at_floor = std::isfinite(seed_score_sd) && out.rmse_before_N <= at_floor_N;
   std::size_t sig_after = 0;
   for (const auto& d : out.after) sig_after += d.significant ? 1 : 0;
-  out.improvement_significant = out.improvement && *out.improvement >= 0.5 && (out.after.empty() || sig_after < significant.size());
+  out.improvement_significant =
+      !history_at_floor && out.improvement && *out.improvement >= 0.5 && (out.after.empty() || sig_after < significant.size());
   out.verdict = out.improvement_significant ? "explained" : "unexplained";
   for (const auto& d : out.after) {
     if (d.significant) out.unexplained_features.push_back(d.name);
@@ -1438,7 +1486,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                out.paired->mechanism, out.paired->parameter, out.paired->value, out.paired->unit, out.paired->lo, out.paired->hi)
                  : fitted,
       out.rmse_before_N, *out.rmse_after_N, out.rmse_floor_N,
-      out.improvement ? fmt::format("{:.0f} %", 100.0 * *out.improvement) : std::string("none"),
+      !out.improvement ? std::string("none")
+      : history_at_floor ? fmt::format("{:.0f} % (a share of a misfit within the floor's noise)", 100.0 * *out.improvement)
+                         : fmt::format("{:.0f} %", 100.0 * *out.improvement),
       out.improvement_significant ? " (significant)" : " (not significant)", o.z_threshold,
       out.unexplained_features.empty() ? std::string("none") : fmt::format("{}", fmt::join(out.unexplained_features, ", ")));
   // Rivals: other candidates whose best confirmation or refinement run came within Δχ² 9 (3σ) of
@@ -1473,9 +1523,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // the features decide (flume-A, polydispersity with the count kept: the retained mass +640σ,
   // every feature back in the band, no other candidate within 10⁵ of χ²).
   if (!out.improvement_significant && !out.after.empty() && sig_after == 0 && !significant.empty()) {
-    const double seed_score_sd = design::leave_one_out_rmse_sd(ens.totals);
-    const double at_floor_N = out.rmse_floor_N + 2.0 * seed_score_sd;
-    if (rivals.empty() && std::isfinite(seed_score_sd) && out.rmse_before_N <= at_floor_N) {
+    if (rivals.empty() && history_at_floor) {
       out.verdict = "explained";
       out.summary += fmt::format(
           " Every feature is back in the band after the fit. The force history was at its floor before it (RMSE {:.3g} N, within "

@@ -519,6 +519,17 @@ double signature_amplitude_cap(double nominal, double probe, double lo, double h
   return std::min(max_signature_extrapolation, ((step > 0 ? hi : lo) - nominal) / step);
 }
 
+bool signature_needs_replicate(const std::vector<double>& signature_z, const std::vector<double>& noise_var_z,
+                               const std::vector<double>& deviation_z, double cap) {
+  double s2 = 0.0, v = 0.0, d2 = 0.0;
+  for (std::size_t i = 0; i < std::min({signature_z.size(), noise_var_z.size(), deviation_z.size()}); ++i) {
+    if (!std::isfinite(signature_z[i]) || !std::isfinite(noise_var_z[i]) || !std::isfinite(deviation_z[i])) continue;
+    s2 += signature_z[i] * signature_z[i], v += noise_var_z[i], d2 += deviation_z[i] * deviation_z[i];
+  }
+  if (d2 <= 0.0 || v <= 0.0) return false;
+  return 9.0 * v >= s2 && cap * cap * s2 >= 0.25 * d2;
+}
+
 std::optional<double> reprobe_value(double nominal, double probe, double lo, double hi, double amplitude) {
   const double step = probe - nominal;
   if (step == 0.0) return std::nullopt;

@@ -88,7 +88,8 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
                      {"confirmed_chi2", c.confirmed_chi2 ? json_number(*c.confirmed_chi2) : ordered_json(nullptr)},
                      {"confirmed_chi2_sd", c.confirmed_chi2_sd ? json_number(*c.confirmed_chi2_sd) : ordered_json(nullptr)},
                      {"confirmed_seeds", c.confirmed_seeds},
-                     {"signature_z", sz}});
+                     {"signature_z", sz},
+                     {"signature_seeds", c.signature_seeds}});
   }
   j["candidates"] = cands;
   if (r.selected) {

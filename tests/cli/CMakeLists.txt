@@ -206,6 +206,13 @@ add_test(NAME cli:diagnose-reprobe-at-cap
           "-DREGEX=probed again at the cap of 1.5 probe steps, which the first probe's screening reached: [a-z_]+ at [-+0-9.e]+"
           "-DWORK=${work}" -P ${run})
 set_tests_properties(cli:diagnose-reprobe-at-cap PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+# A weak signature (here a friction or the grain sizes beside the tiny flume's rolling
+# resistance) is measured with a second seed before the ranking.
+add_test(NAME cli:diagnose-weak-signature-replicated
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
+          "-DREGEX=weak beside one seed's noise where they could explain the deviation, measured with 2 seeds: [a-z_]+ at [-+0-9.e]+"
+          "-DWORK=${work}" -P ${run})
+set_tests_properties(cli:diagnose-weak-signature-replicated PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
 # The control shares the run cache: its ensemble is the concealed case's (same scenario, seeds 1–5).
 rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)

@@ -269,6 +269,32 @@ TEST_CASE("chi2_within_noise: a gap inside 2 s.d. of the difference, or inside t
   CHECK(design::chi2_within_noise(48.5, 0.0, 40.0, 0.0, 0.0));        // below the best: a tie too
 }
 
+TEST_CASE("signature_needs_replicate: a weak signature is measured again only where it could matter") {
+  // flume-A, LIGGGHTS basal friction 0.6: the one-seed signature of basal friction 0.6 (13
+  // features, Σs² = 63) against a noise of about 1.8 σ² a feature (9·Σv ≈ 211 ≥ 63), a recording
+  // with Σd² = 59 (its probe velocity −5.1σ, second peak −4.2σ): weak, and relevant at its cap 1.5.
+  const std::vector<double> basal{1.4, -2.8, -0.6, 1.1, -2.2, 0.0, 2.9, 1.3, 1.0, 3.0, 0.0, -5.1, 0.2};
+  const std::vector<double> noise(13, 1.8);
+  const std::vector<double> d{1.6, 0.0, -2.6, -1.9, 0.4, 0.5, -4.2, -0.6, 0.3, 1.4, 0.0, -5.1, 0.8};
+  CHECK(design::signature_needs_replicate(basal, noise, d, 1.5));
+  // The same signature beside a side-wall recording 35σ off on the deposit: irrelevant.
+  std::vector<double> sidewall = d;
+  sidewall[9] = -35.0;
+  CHECK_FALSE(design::signature_needs_replicate(basal, noise, sidewall, 1.5));
+  // A strong signature (rolling resistance 0.25: Σs² ≈ 3950) is measured well enough by one seed;
+  // the boundary is 3σ of the noise: Σs² = 9·Σv.
+  const std::vector<double> rolling{14.2, 4.3, -10.9, -9.2, 7.4, 4.8, -13.3, -12.3, -21.3, -43.6, -1.2, -27.5, -2.8};
+  CHECK_FALSE(design::signature_needs_replicate(rolling, noise, d, 1.5));
+  const std::vector<double> one_feature{3.0}, unit_noise{1.0}, small_d{1.0};
+  CHECK(design::signature_needs_replicate(one_feature, unit_noise, small_d, 1.0));
+  CHECK_FALSE(design::signature_needs_replicate({3.01}, unit_noise, small_d, 1.0));
+  // Features without a value do not count; no deviation, nothing to measure for.
+  std::vector<double> gap = basal;
+  gap[11] = std::nan("");
+  CHECK(design::signature_needs_replicate(gap, noise, d, 1.5));
+  CHECK_FALSE(design::signature_needs_replicate(basal, noise, std::vector<double>(13, 0.0), 1.5));
+}
+
 TEST_CASE("a costly candidate is left unconfirmed only when its screening is out of reach of the best") {
   // One paired seed: s.d. 2·√(2χ²); χ² 50 scatters by 20.
   CHECK(design::screening_chi2_sd(50.0) == doctest::Approx(20.0));

@@ -45,6 +45,7 @@ struct DiagnosisOptions {
   int confirm_candidates = 3; // the best of the screening, each re-run at its estimate to rank them by real runs
   int confirm_tied = 3;       // more cheap candidates confirmed when their screening Δχ² is within 9 of the best's
   int reprobe_capped = 3;     // cheap signatures probed again at their 1.5-step cap when the screening reached it
+  int replicate_seeds = 2;    // seeds at the probe of a cheap signature too weak beside one seed's noise for the deviation it could explain
   int refine_steps = 1;       // search steps for each confirmed rival that removes at least half the best's misfit
   int refine_more_steps = 2;  // further steps, each only for a rival whose surrogate minimum lies below the leader's run
   int tie_seeds = 4;          // seeds at the standing values of the leader and of a contender within 2 s.d. of its χ²
@@ -68,6 +69,7 @@ struct CandidateResult {
   std::string model;                 // the sub-model that stood for the mechanism (its description)
   double nominal = 0.0, probe = 0.0, lo = 0.0, hi = 0.0;
   std::vector<double> signature_z;   // feature change at the probe value, in σ of the comparison
+  int signature_seeds = 0;           // the probe's seeds behind it, each paired with its ensemble twin
   design::SignatureFit fit;
   double parameter_estimate = 0.0;   // nominal + amplitude·(probe − nominal)
   double delta_chi2 = 0.0;           // chi²(none) − chi²(fit): 9 is a 3σ amplitude
