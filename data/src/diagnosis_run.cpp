@@ -844,7 +844,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       ensure(rq);
       best_variant.clear();
       for (const auto& v : screened) keep_if_better(v, screen(v));
-      out.notes.push_back(fmt::format("signatures: weak beside one seed's noise where they could explain the deviation, measured with {} seeds: {}",
+      out.notes.push_back(fmt::format("signatures: weak beside their probe seeds' noise where they could explain the deviation, measured with {} seeds: {}",
                                       o.replicate_seeds, fmt::join(what, ", ")));
     }
   }

@@ -210,7 +210,7 @@ set_tests_properties(cli:diagnose-reprobe-at-cap PROPERTIES DEPENDS cli:diagnose
 # resistance) is measured with a second seed before the ranking.
 add_test(NAME cli:diagnose-weak-signature-replicated
   COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
-          "-DREGEX=weak beside one seed's noise where they could explain the deviation, measured with 2 seeds: [a-z_]+ at [-+0-9.e]+"
+          "-DREGEX=weak beside their probe seeds' noise where they could explain the deviation, measured with 2 seeds: [a-z_]+ at [-+0-9.e]+"
           "-DWORK=${work}" -P ${run})
 set_tests_properties(cli:diagnose-weak-signature-replicated PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
 # The control shares the run cache: its ensemble is the concealed case's (same scenario, seeds 1–5).
