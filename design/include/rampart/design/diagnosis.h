@@ -210,10 +210,11 @@ std::optional<double> reprobe_value(double nominal, double probe, double lo, dou
 // less than 3σ of its own noise in the root sum of squares over the features, Σs² ≤ 9·Σv (the
 // noise adds about a²·Σv to the screening's χ² at amplitude a and pulls the amplitude towards
 // zero). Relevant: at its cap it could account for at least a quarter of the deviation's power,
-// cap²·Σs² ≥ ¼·Σd² (a side-wall recording 35σ off leaves a weak friction signature irrelevant). Why: on flume-A one seed of basal friction 0.6
-// read the deposit +3.0σ, where three more seeds read −1.8, −1.2 and +0.4σ, and the screening put
-// the LIGGGHTS recording of basal friction 0.6 down to 0.46, sixth, never run — while five seeds
-// of Rampart at 0.6 leave that recording inside their band (largest deviation 2.6σ).
+// cap²·Σs² ≥ ¼·Σd² (a side-wall recording 35σ off leaves a weak friction signature irrelevant).
+// Why: on flume-A one seed of basal friction 0.6 read the deposit +3.0σ, where three more seeds
+// read −1.8, −1.2 and +0.4σ, and the screening put the LIGGGHTS recording of basal friction 0.6
+// down to 0.46, sixth, never run — while five seeds of Rampart at 0.6 leave that recording inside
+// their band (largest deviation 2.6σ).
 bool signature_needs_replicate(const std::vector<double>& signature_z, const std::vector<double>& noise_var_z,
                                const std::vector<double>& deviation_z, double cap);
 
