@@ -826,9 +826,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (const auto& v : screened) {
       const auto& mech = lib[v.mechanism];
       if (mech.discrete || mech.cost_factor >= 2.0) continue;
-      const std::size_t k = std::min(point_of(v.mechanism, v.probe).features.size(), ens.features.size());
-      if (k == 0 || k >= static_cast<std::size_t>(o.replicate_seeds)) continue;
       const CandidateResult c = screen(v);
+      const int k = c.signature_seeds;
+      if (k == 0 || k >= o.replicate_seeds) continue;
       std::vector<double> noise_var(sigma.size(), nan);
       for (std::size_t i = 0; i < sigma.size(); ++i) {
         if (sigma[i] > 0.0) noise_var[i] = 2.0 * sd_f[i] * sd_f[i] / static_cast<double>(k) / (sigma[i] * sigma[i]);
