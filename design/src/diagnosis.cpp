@@ -538,4 +538,33 @@ std::optional<double> reprobe_value(double nominal, double probe, double lo, dou
   return nominal + max_signature_extrapolation * step;
 }
 
+double history_deviation_z(double rmse_N, double floor_N, double seed_score_sd_N) {
+  if (!(seed_score_sd_N > 0.0) || !std::isfinite(seed_score_sd_N) || !std::isfinite(rmse_N) || !std::isfinite(floor_N)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return (rmse_N - floor_N) / seed_score_sd_N;
+}
+
+std::vector<std::size_t> signature_threshold_features(const std::vector<double>& signature_z, const std::vector<double>& deviation_z,
+                                                      const std::vector<char>& scatter_free, double z_threshold) {
+  std::vector<std::size_t> crossed;
+  for (std::size_t i = 0; i < std::min({signature_z.size(), deviation_z.size(), scatter_free.size()}); ++i) {
+    if (!scatter_free[i] || !std::isfinite(signature_z[i]) || !std::isfinite(deviation_z[i])) continue;
+    if (std::abs(signature_z[i]) >= z_threshold && std::abs(deviation_z[i]) < z_threshold) crossed.push_back(i);
+  }
+  return crossed;
+}
+
+FitVerdict fit_verdict(const FitVerdictInput& in) {
+  FitVerdict v;
+  v.history_improved = !in.history_at_floor && in.improvement && *in.improvement >= 0.5 &&
+                       (!in.verified || in.significant_after < in.significant_before);
+  if (v.history_improved) {
+    v.explained = true, v.route = FitVerdictRoute::history;
+  } else if (in.history_at_floor && in.verified && in.significant_before > 0 && in.significant_after == 0) {
+    v.explained = true, v.route = FitVerdictRoute::features;
+  }
+  return v;
+}
+
 }  // namespace rampart::design

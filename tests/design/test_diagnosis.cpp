@@ -295,6 +295,70 @@ TEST_CASE("signature_needs_replicate: a weak signature is measured again only wh
   CHECK_FALSE(design::signature_needs_replicate(basal, noise, std::vector<double>(13, 0.0), 1.5));
 }
 
+TEST_CASE("history_deviation_z: the force history's RMSE in s.d.s of the model's own seeds' scores above the floor") {
+  // The LIGGGHTS particle-friction-0.25 recording: 0.739 N against a floor of 0.500 N, the five
+  // seeds' scores scattering by 0.0336 N: 7.1 s.d., beyond the 6.62 gate of five seeds.
+  CHECK(design::history_deviation_z(0.739, 0.500, 0.0336) == doctest::Approx(7.113).epsilon(0.001));
+  // peer-control sat below its floor: negative, no mismatch on the high-side gate.
+  CHECK(design::history_deviation_z(0.455, 0.482, 0.05) < 0.0);
+  // Unknown scatter (fewer than three seeds) or none: no verdict from the history.
+  CHECK(std::isnan(design::history_deviation_z(0.739, 0.5, std::nan(""))));
+  CHECK(std::isnan(design::history_deviation_z(0.739, 0.5, 0.0)));
+  // With real seeds: three records identical but for one offset seed; a recording far off.
+  std::vector<std::vector<double>> seeds{{1.0, 2.0, 3.0}, {1.1, 2.1, 3.1}, {0.9, 1.9, 2.9}, {1.0, 2.2, 3.0}};
+  const double floor = design::leave_one_out_rmse(seeds), sd = design::leave_one_out_rmse_sd(seeds);
+  const std::vector<double> rec{2.0, 3.0, 4.0};
+  const double z = design::history_deviation_z(design::rmse(rec, design::mean_series(seeds)), floor, sd);
+  CHECK(z > design::student_t_threshold(3.0, 3.0));
+  CHECK(design::history_deviation_z(design::rmse(seeds[0], design::mean_series(seeds)), floor, sd) < 3.0);
+}
+
+TEST_CASE("signature_threshold_features: a probe that crossed a threshold the recording did not") {
+  // flume-A, basal friction at 0.2 against a LIGGGHTS recording of 0.3: the retained mass (index
+  // 2 here, without seed scatter at the scenario's value) −83.7σ in the signature, 0 in the
+  // recording; the probe velocity moves in both, but it scatters, so it is no threshold.
+  const std::vector<double> signature{-3.8, 15.9, -83.7}, recording{-2.9, 5.3, 0.0};
+  const std::vector<char> scatter_free{0, 0, 1};
+  CHECK(design::signature_threshold_features(signature, recording, scatter_free, 3.0) == std::vector<std::size_t>{2});
+  // The recording crossed it too (restitution 0.8: grains over the barrier, −6.2σ): nothing to
+  // probe between.
+  CHECK(design::signature_threshold_features(signature, {-2.9, 5.3, -6.2}, scatter_free, 3.0).empty());
+  // The probe did not cross it, or the feature scatters, or a value is missing.
+  CHECK(design::signature_threshold_features({-3.8, 15.9, -2.0}, recording, scatter_free, 3.0).empty());
+  CHECK(design::signature_threshold_features(signature, recording, {0, 0, 0}, 3.0).empty());
+  CHECK(design::signature_threshold_features({-3.8, 15.9, std::nan("")}, recording, scatter_free, 3.0).empty());
+}
+
+TEST_CASE("fit_verdict: the history decides where it had a misfit to remove, the features where it was at its floor") {
+  using design::FitVerdictRoute;
+  // A LIGGGHTS recording of peer-02's kind: 1.56 N before against a 0.5 N floor, 106 % removed,
+  // three features outside the band before and none after.
+  auto v = design::fit_verdict({1.06, false, 3, 0, true});
+  CHECK(v.explained);
+  CHECK(v.route == FitVerdictRoute::history);
+  CHECK(v.history_improved);
+  // Half removed is enough, but not with as many features outside as before.
+  CHECK(design::fit_verdict({0.5, false, 2, 1, true}).explained);
+  CHECK_FALSE(design::fit_verdict({0.49, false, 2, 0, true}).explained);
+  CHECK_FALSE(design::fit_verdict({0.9, false, 2, 2, true}).explained);
+  // A history above its floor that the fit did not improve: every feature back is not enough.
+  v = design::fit_verdict({0.1, false, 2, 0, true});
+  CHECK_FALSE(v.explained);
+  CHECK(v.route == FitVerdictRoute::none);
+  // At the floor (basal friction 0.55: 0.480 N before against 0.478 N, "1122 %" removed) the
+  // share is noise over noise and cannot explain; the features can, when every one is back.
+  v = design::fit_verdict({11.22, true, 1, 0, true});
+  CHECK(v.explained);
+  CHECK(v.route == FitVerdictRoute::features);
+  CHECK_FALSE(v.history_improved);
+  CHECK_FALSE(design::fit_verdict({11.22, true, 2, 1, true}).explained);
+  // Nothing outside before, nothing to explain; no verification run, no evidence from features.
+  CHECK_FALSE(design::fit_verdict({std::nullopt, true, 0, 0, true}).explained);
+  CHECK_FALSE(design::fit_verdict({std::nullopt, true, 2, 0, false}).explained);
+  // Without verification runs the history's share alone decides (the quick path never gets here).
+  CHECK(design::fit_verdict({0.8, false, 2, 0, false}).explained);
+}
+
 TEST_CASE("a costly candidate is left unconfirmed only when its screening is out of reach of the best") {
   // One paired seed: s.d. 2·√(2χ²); χ² 50 scatters by 20.
   CHECK(design::screening_chi2_sd(50.0) == doctest::Approx(20.0));

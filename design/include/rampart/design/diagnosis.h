@@ -218,4 +218,53 @@ std::optional<double> reprobe_value(double nominal, double probe, double lo, dou
 bool signature_needs_replicate(const std::vector<double>& signature_z, const std::vector<double>& noise_var_z,
                                const std::vector<double>& deviation_z, double cap);
 
+// How far the recording's force history lies from the ensemble mean beyond what the model's own
+// seeds score: z = (RMSE − floor)/sd, `floor` the RMSE of one seed against the mean of the others
+// with the sensor noise (the RMS over the seeds), `seed_score_sd` the s.d. of those per-seed
+// scores (leave_one_out_rmse_sd). It gates like a feature, under Student's t with n − 1 degrees
+// of freedom, on the high side only: a history closer to the mean than the seeds' own is no
+// mismatch. NaN where the s.d. is not known (fewer than three seeds) or zero. Why: a LIGGGHTS
+// recording of flume-A with particle friction 0.25 instead of 0.4 scored 0.739 N against a floor
+// of 0.500 N (the model's five seeds' scores scatter by 0.034 N: z = 7.1), with 19 windows of the
+// total and the cells outside the band and every gating feature under 3σ, and was passed as no
+// mismatch.
+double history_deviation_z(double rmse_N, double floor_N, double seed_score_sd_N);
+
+// Where a probe crossed a threshold the recording did not cross: a feature without seed scatter
+// at the scenario's value (`scatter_free`: the retained mass when every grain stays behind the
+// barrier) moved by z_threshold or more in the signature while the recording's deviation there
+// stays under it. The linear signature then cannot scale down to the recording: the threshold
+// lies somewhere between the scenario's value and the probe. Returns the features' indices (empty:
+// none crossed). Why: on flume-A, basal friction at 0.2 (the scenario's 0.4) sends grains over the
+// barrier (retained mass −84σ), and a LIGGGHTS recording of 0.3, 4 % faster at the probe (+5.3σ)
+// with every grain retained, screened basal friction at an amplitude of 0.01: "no candidate
+// explains it".
+std::vector<std::size_t> signature_threshold_features(const std::vector<double>& signature_z, const std::vector<double>& deviation_z,
+                                                      const std::vector<char>& scatter_free, double z_threshold);
+
+// The verdict after the fit (step 7 of docs/diagnosis.md). Two ways lead to `explained`:
+// the force history, where it had a misfit above its floor to remove (the RMSE before above the
+// floor + 2 s.d. of the model's own seeds' scores against the others' mean), lost at least half
+// of it with fewer features outside the band; or, where the history was at that floor and so
+// holds no evidence either way, every feature that left the band before is back in it after.
+// Anything else is `unexplained`. Rivals (other confirmed candidates the recording does not tell
+// from the fitted one) do not change the verdict on either way — they are named beside it: two
+// mechanisms that each bring every feature back both explain the recording, and the issue's
+// `unexplained` ("no candidate explains this", with the features that stay unexplained) would
+// then name no feature at all.
+struct FitVerdictInput {
+  std::optional<double> improvement;   // 1 − (rmse_after² − floor²)/(rmse_before² − floor²)
+  bool history_at_floor = false;       // rmse_before ≤ floor + 2 s.d. of the seeds' own scores
+  std::size_t significant_before = 0;  // features outside the band before the fit
+  std::size_t significant_after = 0;   //   and after it (with the fitted mechanism's seeds)
+  bool verified = false;               // the fitted mechanism was run again (the `after` features exist)
+};
+enum class FitVerdictRoute { none, history, features };
+struct FitVerdict {
+  bool explained = false;
+  FitVerdictRoute route = FitVerdictRoute::none;
+  bool history_improved = false;       // the first way (`improvement_significant` in the JSON)
+};
+FitVerdict fit_verdict(const FitVerdictInput& in);
+
 }  // namespace rampart::design
