@@ -9,6 +9,7 @@
 #include <numbers>
 #include <numeric>
 #include <random>
+#include <span>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -417,8 +418,23 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // side-wall friction of 1.0 left 3.5–5.8σ on a feature in each of six recordings, under the
   // 6.6σ gate). More seeds narrow the gate (10: 4.1σ, 15: 3.6σ) until the feature passes it,
   // falls back under 3σ, or the most seeds are run. A clear case costs nothing more.
+  // The force history as a whole gates like a feature (design::history_deviation_z), on the
+  // ensemble's own seeds' scores.
+  const auto update_history = [&] {
+    const auto mean = design::mean_series(ens.totals);
+    const std::size_t m = std::min(rec.force.total_N.size(), mean.size());
+    const double rmse = design::rmse(std::span(rec.force.total_N).first(m), std::span(mean).first(m));
+    const double seed = design::leave_one_out_rmse(ens.totals);
+    auto& h = out.history;
+    h.seed_score_sd_N = design::leave_one_out_rmse_sd(ens.totals);
+    h.z = design::history_deviation_z(rmse, std::hypot(seed, out.noise_sd_N), h.seed_score_sd_N);
+    h.gate = design::student_t_threshold(o.z_threshold, static_cast<double>(ens.records.size()) - 1.0);
+    h.significant = std::isfinite(h.z) && h.z >= h.gate;
+  };
+  update_history();
   const auto undecided = [&] {
-    bool beyond_normal = false;
+    bool beyond_normal = std::isfinite(out.history.z) && out.history.z >= o.z_threshold;
+    if (out.history.significant) return false;
     for (const auto& d : out.before) {
       if (d.significant) return false;
       if (d.gates && std::isfinite(d.z) && std::abs(d.z) >= o.z_threshold) beyond_normal = true;
@@ -432,11 +448,14 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (const auto& d : out.before) {
       if (d.gates && std::isfinite(d.z) && (!largest || std::abs(d.z) > std::abs(largest->z))) largest = &d;
     }
+    const bool by_history = !largest || (std::isfinite(out.history.z) && out.history.z > std::abs(largest->z));
     out.notes.push_back(fmt::format("undecided with {} seeds: {} at {:+.2f}σ lies beyond {:g}σ but inside the Student-t gate of {:.3g}σ; "
                                     "the ensemble is extended to {} seeds (--max-seeds {})",
-                                    had, largest->name, largest->z, o.z_threshold,
+                                    had, by_history ? std::string("the force history's RMSE") : largest->name,
+                                    by_history ? out.history.z : largest->z, o.z_threshold,
                                     design::student_t_threshold(o.z_threshold, had - 1.0), to, o.ensemble_max_seeds));
     extend_ensemble(to);
+    update_history();
   }
   out.ensemble_seeds = static_cast<int>(ens.records.size());
   out.feature_names = stats.names;
@@ -482,6 +501,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   };
   const auto where_text = [&] {
     std::vector<std::string> parts;
+    if (out.history.significant) {
+      parts.push_back(fmt::format("the force history as a whole (RMSE {:.3g} N against the ensemble mean, a floor of {:.3g} N: {:+.1f} s.d. "
+                                  "of the model's own seeds' scores)",
+                                  out.rmse_before_N, out.rmse_floor_N, out.history.z));
+    }
     for (std::size_t i = 0; i < std::min<std::size_t>(3, significant.size()); ++i) {
       const auto* d = significant[i];
       parts.push_back(fmt::format("{} {} than simulated ({:.4g} vs {:.4g} {}{}, {:+.1f}σ)", d->name, d->z > 0 ? "higher" : "lower",
@@ -497,7 +521,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                      w.size() > 4 ? ", …" : "");
     return s;
   };
-  if (significant.empty()) {
+  if (significant.empty() && !out.history.significant) {
     out.verdict = "no-significant-mismatch";
     // Said with the threshold the comparison used: a scatter from k seeds is itself uncertain,
     // so a feature counts only beyond Student's t of the same tail probability (compare_features).
@@ -521,9 +545,10 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         "No significant mismatch: no feature of the recording leaves the {}-seed ensemble's band by the {:g}σ tail probability "
         "(|z| ≥ {:.3g} under Student's t with {} degrees of freedom, as the seeds' scatter is estimated from {} runs; σ combines "
         "that scatter and the recording's sensor noise of {:.3g} N){}. The force history's RMSE against the ensemble mean is {:.3g} N "
-        "against a floor of {:.3g} N (one seed against the others, with the sensor noise). Nothing was fitted.",
+        "against a floor of {:.3g} N (one seed against the others, with the sensor noise){}, inside the same gate. Nothing was fitted.",
         out.ensemble_seeds, o.z_threshold, t_gate, out.ensemble_seeds - 1,
-        out.ensemble_seeds, out.noise_sd_N, largest_text, out.rmse_before_N, out.rmse_floor_N);
+        out.ensemble_seeds, out.noise_sd_N, largest_text, out.rmse_before_N, out.rmse_floor_N,
+        std::isfinite(out.history.z) ? fmt::format(", {:+.2f} s.d. of the seeds' own scores", out.history.z) : std::string());
     return finish();
   }
 
@@ -811,6 +836,43 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       for (const auto& v : further) keep_if_better(v, screen(v));
       screened.insert(screened.end(), further.begin(), further.end());
       out.notes.push_back(fmt::format("signatures: probed again at the cap of 1.5 probe steps, which the first probe's screening reached: {}",
+                                      fmt::join(what, ", ")));
+    }
+  }
+  // A probe that crossed a threshold the recording did not (design::signature_threshold_features:
+  // grains over the barrier where the recording kept every one) cannot be scaled down to it: the
+  // crossing moves the other features too (basal friction 0.2 on flume-A: the second peak +20σ,
+  // the late force −12σ as the mass leaves). Where the screening put such a cheap, continuous
+  // candidate at less than half its step, it is probed once more at half the step and screened
+  // from there too (the better signature by the information criterion stands). The runs do not
+  // depend on the recording, so the run cache serves them to every recording of the scenario.
+  // Not under a run budget.
+  if (o.budget_runs == 0) {
+    std::vector<Variant> halves;
+    std::vector<std::string> what;
+    for (const auto& v : screened) {
+      const auto& mech = lib[v.mechanism];
+      if (mech.discrete || mech.cost_factor >= 2.0) continue;
+      const CandidateResult c = screen(v);
+      const auto crossed = design::signature_threshold_features(c.signature_z, dz, scatter_free, o.z_threshold);
+      if (crossed.empty()) continue;
+      if (c.fit.amplitude >= 0.5) continue;  // the recording reaches past half the step: the threshold does not stand in its way
+      const double half = c.nominal + 0.5 * (c.probe - c.nominal);
+      bool known = false;
+      for (const auto& w : screened) known = known || (w.mechanism == v.mechanism && std::abs(w.probe - half) <= 1e-12 * std::max(1.0, std::abs(half)));
+      if (known) continue;
+      halves.push_back({v.mechanism, half});
+      what.push_back(fmt::format("{} at {:.4g} ({} at {:.4g}: {:+.1f}σ)", mech.name, half, out.before[crossed.front()].name, c.probe,
+                                 c.signature_z[crossed.front()]));
+    }
+    if (!halves.empty()) {
+      std::vector<Request> rq;
+      for (const auto& v : halves) rq.push_back({v.mechanism, v.probe, o.signature_seeds});
+      ensure(rq);
+      for (const auto& v : halves) keep_if_better(v, screen(v));
+      screened.insert(screened.end(), halves.begin(), halves.end());
+      out.notes.push_back(fmt::format("signatures: probed again at half the step, where the probe crossed a threshold the recording did "
+                                      "not: {}",
                                       fmt::join(what, ", ")));
     }
   }
@@ -1467,17 +1529,23 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // against the mean of the others (the floor + 2 s.d. of those scores) holds no evidence either
   // way, and the share is then noise over noise (a LIGGGHTS recording with basal friction 0.55:
   // RMSE 0.480 N before against a floor of 0.478 N, "1122 % removed").
-  const double seed_score_sd = design::leave_one_out_rmse_sd(ens.totals);
+  const double seed_score_sd = out.history.seed_score_sd_N;  // the ensemble's, from its last extension
   const double at_floor_N = out.rmse_floor_N + 2.0 * seed_score_sd;
   const bool history_at_floor = std::isfinite(seed_score_sd) && out.rmse_before_N <= at_floor_N;
   std::size_t sig_after = 0;
   for (const auto& d : out.after) sig_after += d.significant ? 1 : 0;
-  out.improvement_significant =
-      !history_at_floor && out.improvement && *out.improvement >= 0.5 && (out.after.empty() || sig_after < significant.size());
-  out.verdict = out.improvement_significant ? "explained" : "unexplained";
+  // The force history counts as one more item outside the band, before and after.
+  out.history.z_after = design::history_deviation_z(*out.rmse_after_N, out.rmse_floor_N, out.history.seed_score_sd_N);
+  out.history.significant_after = !out.after.empty() && std::isfinite(out.history.z_after) && out.history.z_after >= out.history.gate;
+  sig_after += out.history.significant_after ? 1 : 0;
+  const std::size_t sig_before = significant.size() + (out.history.significant ? 1 : 0);
+  const design::FitVerdict verdict = design::fit_verdict({out.improvement, history_at_floor, sig_before, sig_after, !out.after.empty()});
+  out.improvement_significant = verdict.history_improved;
+  out.verdict = verdict.explained ? "explained" : "unexplained";
   for (const auto& d : out.after) {
     if (d.significant) out.unexplained_features.push_back(d.name);
   }
+  if (out.history.significant_after) out.unexplained_features.push_back("force_history");
   out.summary = fmt::format(
       "Where: {}. {}. {}. Fit: the RMSE of the total force against the recording went from {:.3g} N to {:.3g} N with a floor of {:.3g} "
       "N, {} of the misfit above the floor removed{}; features still outside {:g}σ: {}.",
@@ -1505,40 +1573,32 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (design::chi2_within_noise(*best_confirmed->confirmed_chi2, best_confirmed->confirmed_chi2_sd.value_or(0.0), *c.confirmed_chi2,
                                     c.confirmed_chi2_sd.value_or(0.0), 9.0)) {
         rivals.push_back(fmt::format("{} (confirmed χ² {:.3g})", c.mechanism, *c.confirmed_chi2));
+        out.rivals.push_back(c.mechanism);
       }
     }
   }
-  if (out.improvement_significant && !rivals.empty()) {
+  // A mismatch in the features alone (a probe's velocity, the deposit) leaves the force history
+  // at its floor, with no misfit there to remove: then the features decide (design::fit_verdict).
+  // With so few features several mechanisms may fit about alike (the tiny flume's concealed basal
+  // friction of 0.8 and restitution of 0.8 both showed only the probe velocity): the rivals are
+  // named below, as on the history's way.
+  if (verdict.route == design::FitVerdictRoute::features) {
+    out.summary += fmt::format(
+        " Every feature is back in the band after the fit. The force history was at its floor before it (RMSE {:.3g} N, within "
+        "the {:.3g} N a seed of the model itself scores against the others at 2 s.d.), so it cannot show an improvement; the "
+        "features decide: explained.",
+        out.rmse_before_N, at_floor_N);
+  } else if (!verdict.explained && !out.after.empty() && sig_after == 0 && sig_before > 0) {
+    out.summary += fmt::format(
+        " Every feature is back in the band after the fit, but the force history, which had a misfit above its floor, does not show "
+        "the improvement (RMSE {:.3g} N before, {:.3g} N after, floor {:.3g} N), so the verdict stays unexplained.",
+        out.rmse_before_N, *out.rmse_after_N, out.rmse_floor_N);
+  }
+  if (!rivals.empty()) {
     out.summary += fmt::format(" Caution: {} {} the recording about as well as {} (the best confirmed runs within Δχ² 9 of each "
                                "other, or within their seeds' noise); this recording does not tell them apart.",
-                               fmt::join(rivals, ", "), rivals.size() == 1 ? "explains" : "explain", best.name);
+                               fmt::join(rivals, ", "), rivals.size() == 1 ? "fits" : "fit", best.name);
     out.notes.push_back(fmt::format("rivals within Δχ² 9 (or 2 s.d. of the seeds' noise) of the best confirmed run: {}", fmt::join(rivals, ", ")));
-  }
-  // A mismatch in the features alone (a probe's velocity, the deposit) leaves the force history
-  // at its floor: the fit may bring every feature back without a misfit to remove there, and with
-  // so few features several mechanisms fit about alike (the tiny flume's concealed basal friction
-  // of 0.8 and restitution of 0.8 both showed only the probe velocity). Said, with the rivals.
-  // Where the force history scored no worse than the model's own seeds do against the mean of the
-  // others (the floor + 2 s.d. of those scores) it holds no evidence either way, and with no rival
-  // the features decide (flume-A, polydispersity with the count kept: the retained mass +640σ,
-  // every feature back in the band, no other candidate within 10⁵ of χ²).
-  if (!out.improvement_significant && !out.after.empty() && sig_after == 0 && !significant.empty()) {
-    if (rivals.empty() && history_at_floor) {
-      out.verdict = "explained";
-      out.summary += fmt::format(
-          " Every feature is back in the band after the fit. The force history was at its floor before it (RMSE {:.3g} N, within "
-          "the {:.3g} N a seed of the model itself scores against the others at 2 s.d.), so it cannot show an improvement; no other "
-          "confirmed candidate comes within Δχ² 9, so the features decide: explained.",
-          out.rmse_before_N, at_floor_N);
-    } else {
-      out.summary += fmt::format(
-          " Every feature is back in the band after the fit, but the force history does not show the improvement (RMSE {:.3g} N "
-          "before, {:.3g} N after, floor {:.3g} N), so the verdict stays unexplained{}.",
-          out.rmse_before_N, *out.rmse_after_N, out.rmse_floor_N,
-          rivals.empty() ? std::string()
-                         : fmt::format("; within Δχ² 9 (or the seeds' noise) of the best confirmed run the features are explained about as well by {}",
-                                       fmt::join(rivals, ", ")));
-    }
   }
   return finish();
 }

@@ -64,7 +64,18 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
   for (const auto& d : r.before) {
     if (d.significant) sig_features.push_back(d.name);
   }
-  j["mismatch"] = {{"significant_features", sig_features}, {"windows", windows}, {"features", deviations_json(r.before)}};
+  const auto& h = r.history;
+  j["mismatch"] = {{"significant_features", sig_features},
+                   {"history", {{"rmse_N", json_number(r.rmse_before_N)},
+                                {"floor_N", json_number(r.rmse_floor_N)},
+                                {"seed_score_sd_N", json_number(h.seed_score_sd_N)},
+                                {"z", json_number(h.z)},
+                                {"gate", json_number(h.gate)},
+                                {"significant", h.significant},
+                                {"z_after", json_number(h.z_after)},
+                                {"significant_after", h.significant_after}}},
+                   {"windows", windows},
+                   {"features", deviations_json(r.before)}};
   ordered_json cands = ordered_json::array();
   for (const auto& c : r.candidates) {
     ordered_json sz = ordered_json::array();
@@ -122,6 +133,7 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
   }
   j["after"] = deviations_json(r.after);
   j["unexplained_features"] = r.unexplained_features;
+  j["rivals"] = r.rivals;
   j["chi2_nominal"] = json_number(r.chi2_nominal);
   j["ensemble_seeds"] = r.ensemble_seeds;
   j["runs"] = r.runs;

@@ -213,6 +213,12 @@ add_test(NAME cli:diagnose-weak-signature-replicated
           "-DREGEX=weak beside their probe seeds' noise where they could explain the deviation, measured with 2 seeds: [a-z_]+ at [-+0-9.e]+"
           "-DWORK=${work}" -P ${run})
 set_tests_properties(cli:diagnose-weak-signature-replicated PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+# The rivals the summary's caution names are in the JSON as a list of mechanism names too (the
+# tiny rolling recording: side-wall friction and air drag come within the seeds' noise).
+add_test(NAME cli:diagnose-rivals-listed
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
+          "-DREGEX=Caution: [a-z_]+ \\(confirmed .*\"rivals\": \\[[^]]*\"[a-z_]+\"" "-DWORK=${work}" -P ${run})
+set_tests_properties(cli:diagnose-rivals-listed PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
 # The control shares the run cache: its ensemble is the concealed case's (same scenario, seeds 1–5).
 rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)

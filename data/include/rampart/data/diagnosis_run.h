@@ -96,6 +96,15 @@ struct DiagnosisResult {
   double rmse_before_N = 0.0, rmse_before_aligned_N = 0.0, rmse_floor_N = 0.0, rmse_seed_N = 0.0;
   std::optional<double> rmse_after_N;
   std::vector<design::FeatureDeviation> before, after;
+  // The force history as a whole (design::history_deviation_z): the recording's RMSE against
+  // the ensemble mean, in s.d.s of the model's own seeds' scores above the floor; it gates like a
+  // feature. `z_after` with the fitted model's mean (the same floor and s.d.).
+  struct HistoryDeviation {
+    double seed_score_sd_N = std::numeric_limits<double>::quiet_NaN();
+    double z = std::numeric_limits<double>::quiet_NaN(), gate = std::numeric_limits<double>::quiet_NaN();
+    double z_after = std::numeric_limits<double>::quiet_NaN();
+    bool significant = false, significant_after = false;
+  } history;
   std::vector<design::ResidualWindow> windows;
   std::vector<CandidateResult> candidates;  // ranked
   struct Selected {
@@ -119,6 +128,10 @@ struct DiagnosisResult {
   std::optional<double> improvement; // share of the misfit above the floor removed
   bool improvement_significant = false;
   std::vector<std::string> unexplained_features;
+  // Other confirmed candidates the recording does not tell from the selected one (their best
+  // confirmed χ² within Δχ² 9 of the best, or within 2 s.d. of the seeds' noise); named beside
+  // the verdict, which they do not change.
+  std::vector<std::string> rivals;
   std::string summary;               // one plain-language paragraph
   // Series on the common grid for the CSVs and the report.
   std::vector<double> t_s, recording_N, before_mean_N, after_mean_N;
