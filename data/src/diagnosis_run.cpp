@@ -419,15 +419,16 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // 6.6σ gate). More seeds narrow the gate (10: 4.1σ, 15: 3.6σ) until the feature passes it,
   // falls back under 3σ, or the most seeds are run. A clear case costs nothing more.
   // The force history as a whole gates like a feature (design::history_deviation_z), on the
-  // ensemble's own seeds' scores.
+  // ensemble's own seeds' scores. The RMSE before and the floor are the ones reported (step 3).
   const auto update_history = [&] {
     const auto mean = design::mean_series(ens.totals);
     const std::size_t m = std::min(rec.force.total_N.size(), mean.size());
-    const double rmse = design::rmse(std::span(rec.force.total_N).first(m), std::span(mean).first(m));
-    const double seed = design::leave_one_out_rmse(ens.totals);
+    out.rmse_before_N = design::rmse(std::span(rec.force.total_N).first(m), std::span(mean).first(m));
+    out.rmse_seed_N = design::leave_one_out_rmse(ens.totals);
+    out.rmse_floor_N = std::sqrt(out.rmse_seed_N * out.rmse_seed_N + out.noise_sd_N * out.noise_sd_N);
     auto& h = out.history;
     h.seed_score_sd_N = design::leave_one_out_rmse_sd(ens.totals);
-    h.z = design::history_deviation_z(rmse, std::hypot(seed, out.noise_sd_N), h.seed_score_sd_N);
+    h.z = design::history_deviation_z(out.rmse_before_N, out.rmse_floor_N, h.seed_score_sd_N);
     h.gate = design::student_t_threshold(o.z_threshold, static_cast<double>(ens.records.size()) - 1.0);
     h.significant = std::isfinite(h.z) && h.z >= h.gate;
   };
@@ -467,9 +468,6 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   out.t_s.assign(rec.force.t_s.begin(), rec.force.t_s.begin() + static_cast<std::ptrdiff_t>(n));
   out.recording_N.assign(rec.force.total_N.begin(), rec.force.total_N.begin() + static_cast<std::ptrdiff_t>(n));
   out.before_mean_N.assign(mean_before.begin(), mean_before.begin() + static_cast<std::ptrdiff_t>(n));
-  out.rmse_before_N = design::rmse(out.recording_N, out.before_mean_N);
-  out.rmse_seed_N = design::leave_one_out_rmse(ens.totals);
-  out.rmse_floor_N = std::sqrt(out.rmse_seed_N * out.rmse_seed_N + out.noise_sd_N * out.noise_sd_N);
   out.time_shift_s = design::best_time_shift_s(out.recording_N, out.before_mean_N, out.interval_s, 0.1);
   {
     const auto k = static_cast<std::ptrdiff_t>(std::llround(out.time_shift_s / out.interval_s));
