@@ -140,6 +140,21 @@ void hold_at_rest(const Scenario& sc, double window_s, design::RunRecord& rec) {
 
 }  // namespace
 
+RunResult run_scenario_rerunning_unstable(const Scenario& scenario, std::uint64_t seed, int threads, const RunControl& control,
+                                          int max_reruns, const std::function<void(const Instability&)>& on_rerun) {
+  std::optional<Scenario> smaller;  // the scenario at the suggested step, once it was needed
+  for (int attempt = 0;; ++attempt) {
+    try {
+      return run_scenario(smaller ? *smaller : scenario, seed, threads, control);
+    } catch (const Instability& e) {
+      if (attempt >= max_reruns) throw;
+      if (on_rerun) on_rerun(e);
+      if (!smaller) smaller = scenario;
+      smaller->time_step_s = e.suggested_time_step_s;
+    }
+  }
+}
+
 RunResult run_scenario(const Scenario& sc, std::uint64_t seed, int threads, const RunControl& control) {
   const auto wall0 = std::chrono::steady_clock::now();
   auto sim = engine::Simulation::create(build_simulation_spec(sc, seed, threads));

@@ -201,13 +201,13 @@ WallGeometry make_geometry(const WallSpec& w) {
 
 }  // namespace
 
-std::string Simulation::State::instability(const std::string& cause) const {
+Instability Simulation::State::instability(const std::string& cause) const {
   const double suggested = std::min(0.5 * dt, dt_recommended);
-  return fmt::format(
+  return Instability(fmt::format(
       "DEM run unstable at t = {:.6g} s (step {}): {}. Time step {:.4g} s; the stable estimate for this set-up is "
       "{:.4g} s (safety {} x the Rayleigh time, and at most a tenth of the Hertz contact time at {} m/s); suggested "
       "time step: {:.3g} s",
-      t, steps, cause, dt, dt_recommended, spec.time_step_safety, spec.impact_speed_mps, suggested);
+      t, steps, cause, dt, dt_recommended, spec.time_step_safety, spec.impact_speed_mps, suggested), dt, suggested);
 }
 
 void Simulation::State::kick_clumps(double h) {
@@ -541,10 +541,10 @@ void Simulation::step(std::uint64_t n_steps) {
     }
     s.t += s.dt;
     ++s.steps;
-    if (bad) throw PhysicsError(s.instability("a particle velocity became infinite or NaN"));
+    if (bad) throw s.instability("a particle velocity became infinite or NaN");
     if (s.stats.max_overlap_fraction > s.spec.max_overlap_fraction) {
-      throw PhysicsError(s.instability(fmt::format("an overlap reached {:.3g} of the particle radius (limit {})",
-                                                   s.stats.max_overlap_fraction, s.spec.max_overlap_fraction)));
+      throw s.instability(fmt::format("an overlap reached {:.3g} of the particle radius (limit {})", s.stats.max_overlap_fraction,
+                                      s.spec.max_overlap_fraction));
     }
     // Energy may not grow without input: the kinetic energy cannot exceed twice what the start
     // (its motion and its contacts' strain) plus the work of gravity could supply (walls are
@@ -559,8 +559,8 @@ void Simulation::step(std::uint64_t n_steps) {
       for (std::size_t k = 0; k < s.clumps.size(); ++k) scale += s.clumps.alive[k] ? s.clumps.mass[k] : 0.0;
       scale *= norm(s.g) * 1e-6;
       if (ke > 2.0 * supplied + scale) {
-        throw PhysicsError(s.instability(fmt::format(
-            "the kinetic energy grew to {:.4g} J with only {:.4g} J supplied (the start's motion and contact strain plus the work of gravity)", ke, supplied)));
+        throw s.instability(fmt::format(
+            "the kinetic energy grew to {:.4g} J with only {:.4g} J supplied (the start's motion and contact strain plus the work of gravity)", ke, supplied));
       }
     }
     // Records.

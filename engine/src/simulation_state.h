@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <rampart/engine/contact_batch.h>
+#include <rampart/engine/error.h>
 #include <rampart/engine/simulation.h>
 
 namespace rampart::engine {
@@ -129,7 +130,7 @@ struct Simulation::State {
 
   void rebuild_neighbors();        // neighbors.cpp
   void compute_forces();           // contacts.cpp
-  std::string instability(const std::string& cause) const;  // simulation.cpp
+  Instability instability(const std::string& cause) const;  // simulation.cpp: the error to throw
   int move_clump_members(bool positions, double moved_limit2);  // simulation.cpp: members follow their bodies
   void kick_clumps(double h);               // simulation.cpp: sums member forces, half kick
 };

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <rampart/data/scenario.h>
 #include <rampart/data/scenario_run.h>
@@ -258,6 +260,28 @@ TEST_CASE("an interrupted run stops at the next slice and says partial") {
   CHECK(run.t_end_s >= 0.1 - 1e-9);
   CHECK(run.t_end_s <= 0.12 + 1e-9);
   CHECK(run.record.force.t_s.size() == static_cast<std::size_t>(std::llround(run.t_end_s / 0.001)));
+}
+
+TEST_CASE("a varied scenario that goes unstable is run again at the suggested time step; the user's stops") {
+  // The tiny flume at ten times its time step: an overlap passes 0.4 R within 0.06 s.
+  const auto s = data::parse_scenario(edited("time_step_s = 4.0e-5", "time_step_s = 4.0e-4"), "tiny.toml");
+  std::vector<std::pair<double, double>> reruns;
+  const auto note = [&](const Instability& e) { reruns.emplace_back(e.time_step_s, e.suggested_time_step_s); };
+  try {
+    data::run_scenario_rerunning_unstable(s, 3, 1, {}, 0, note);
+    FAIL("expected the run to stop");
+  } catch (const Instability& e) {
+    CHECK(e.time_step_s == doctest::Approx(4e-4));
+    CHECK(e.suggested_time_step_s < 2e-4);
+    CHECK(std::string(e.what()).find("suggested time step") != std::string::npos);
+  }
+  CHECK(reruns.empty());
+  const auto run = data::run_scenario_rerunning_unstable(s, 3, 1, {}, 2, note);
+  REQUIRE(reruns.size() == 1);
+  CHECK(reruns[0].first == doctest::Approx(4e-4));
+  CHECK(run.dt_s == doctest::Approx(reruns[0].second));
+  CHECK_FALSE(run.partial);
+  CHECK(run.record.m_retained_kg.has_value());
 }
 
 TEST_CASE("every embedded scenario builds and steps: particles inserted, no overlap, a finite time step") {

@@ -10,6 +10,7 @@
 
 #include <rampart/data/scenario.h>
 #include <rampart/design/run_record.h>
+#include <rampart/engine/error.h>
 #include <rampart/engine/simulation.h>
 
 namespace rampart::data {
@@ -49,6 +50,13 @@ struct RunResult {
 design::SummaryOptions summary_options(const Scenario& scenario);
 
 RunResult run_scenario(const Scenario& scenario, std::uint64_t seed, int threads, const RunControl& control = {});
+
+// run_scenario for a scenario a program varied itself (the diagnosis's candidate runs): where the
+// run goes unstable it is run again at the engine's suggested time step, at most `max_reruns`
+// times, `on_rerun` told each time. A scenario as the user wrote it is not rerun: its
+// instability stops the run with the cause and the suggestion, for the user to decide.
+RunResult run_scenario_rerunning_unstable(const Scenario& scenario, std::uint64_t seed, int threads, const RunControl& control,
+                                          int max_reruns, const std::function<void(const Instability&)>& on_rerun);
 
 // The deposit quantities of SCENARIO.md §6 from the particles now in the simulation: height
 // max(along-normal z + r) within deposit_window_m upstream of the barrier, retained mass

@@ -24,6 +24,16 @@ class PhysicsError : public Error {
   using Error::Error;
 };
 
+// A DEM run became unstable (an overlap too deep, a velocity not finite, energy from nowhere).
+// Carries the time step it ran with and the one the message suggests, so a caller that varies a
+// scenario automatically (the diagnosis's candidate runs) can run it again at that step.
+class Instability : public PhysicsError {
+ public:
+  Instability(const std::string& message, double time_step_s, double suggested_time_step_s)
+      : PhysicsError(message), time_step_s(time_step_s), suggested_time_step_s(suggested_time_step_s) {}
+  double time_step_s, suggested_time_step_s;
+};
+
 // Settling did not reach its kinetic-energy threshold in the time allowed: a limit the caller
 // set, which the caller can name (the scenario's keys).
 class SettlingTimeout : public PhysicsError {
