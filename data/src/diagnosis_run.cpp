@@ -8,6 +8,7 @@
 #include <mutex>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <span>
 
@@ -224,6 +225,7 @@ struct RunSet {
   std::vector<std::vector<design::Feature>> features;
   std::vector<std::vector<double>> totals;
   std::vector<std::vector<std::vector<double>>> cells;  // [run][cell][sample]
+  std::vector<std::string> failed;  // per run: why it could not be run (empty: it ran)
 };
 
 // One run of the diagnosis: the scenario with a mechanism applied, a seed, and the label that
@@ -233,7 +235,20 @@ struct RunJob {
   std::uint64_t seed = 1;
   std::string label;
   double cost = 1.0;  // relative to the scenario's own run (the mechanism's cost factor)
+  // A candidate's run (a mechanism applied by the diagnosis, not the scenario as given) that goes
+  // unstable is run again at the engine's suggested time step (run_scenario_rerunning_unstable).
+  bool retry_unstable = false;
+  // A probe run that stays unstable leaves its value out instead of ending the diagnosis: a
+  // re-probe of polydispersity at w = 0.71 on flume-A (grains 0.29–1.71 d̄ of soft Hertz spheres,
+  // E = 5 MPa) reached an overlap of 0.4 of the small grains' radius in the impact at 1.3e-5 s
+  // and again at a quarter of that step — the model's softness, not the time step — and had ended
+  // the diagnosis of a LIGGGHTS recording with a size spread of 0.5.
+  bool may_fail = false;
 };
+
+// Reruns of an unstable candidate run at the suggested (halved) step: one, as an overlap limit
+// that the softness sets is not cured by a smaller step and each rerun costs twice the last.
+constexpr int max_unstable_reruns = 1;
 
 struct Runner {
   JobRunner& runner;
@@ -246,12 +261,14 @@ struct Runner {
   std::optional<RunCache> cache;
   std::string phase;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  std::vector<std::string> reruns{};  // a note for each candidate run taken again at a smaller step
 
   // `runs` counts scenario-run equivalents (each fresh run weighted by its cost), `reused` the
   // cache hits.
   RunSet run(const std::vector<RunJob>& jobs_in) {
     RunSet out;
     out.records.resize(jobs_in.size());
+    out.failed.resize(jobs_in.size());
     std::mutex m;
     std::size_t done = 0, hits = 0;
     double fresh_cost = 0.0;
@@ -268,7 +285,25 @@ struct Runner {
                         if (!rec) {
                           RunControl c;
                           c.stop = options.stop;
-                          auto r = run_scenario(in.scenario, in.seed, threads, c);
+                          const auto rerun = [&](const Instability& e) {
+                            std::lock_guard lock(m);
+                            reruns.push_back(fmt::format("{} (seed {}) went unstable at a time step of {:.4g} s and was run again at {:.3g} s",
+                                                         in.label, in.seed, e.time_step_s, e.suggested_time_step_s));
+                          };
+                          std::optional<RunResult> ran;
+                          try {
+                            ran = run_scenario_rerunning_unstable(in.scenario, in.seed, threads, c,
+                                                                  in.retry_unstable ? max_unstable_reruns : 0, rerun);
+                          } catch (const Instability& e) {
+                            const std::string what = fmt::format("diagnosis run {} (seed {}): {}", in.label, in.seed, e.what());
+                            if (!in.may_fail) throw Instability(what, e.time_step_s, e.suggested_time_step_s);
+                            std::lock_guard lock(m);
+                            out.failed[k] = what;
+                            ++done;
+                            fresh_cost += in.cost;
+                            return;
+                          }
+                          auto& r = *ran;
                           if (r.partial) throw InputError("diagnosis interrupted");
                           if (cache) cache->store(key, r.record);
                           rec = std::move(r.record);
@@ -289,8 +324,9 @@ struct Runner {
     runner.run_all(jobs);
     runs += static_cast<int>(std::ceil(fresh_cost - 1e-9));
     reused += static_cast<int>(hits);
-    for (const auto& r : out.records) {
-      out.features.push_back(design::extract_features(r, features));
+    for (std::size_t k = 0; k < out.records.size(); ++k) {
+      const auto& r = out.records[k];
+      out.features.push_back(out.failed[k].empty() ? design::extract_features(r, features) : std::vector<design::Feature>{});
       out.totals.push_back(r.force.total_N);
       out.cells.push_back(r.force.cell_N);
     }
@@ -494,6 +530,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   }
   std::sort(significant.begin(), significant.end(), [](auto* a, auto* b) { return std::abs(a->z) > std::abs(b->z); });
   const auto finish = [&] {
+    for (const auto& r : run.reruns) out.notes.push_back("unstable run: " + r);
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
   };
@@ -558,6 +595,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     double p;
     std::vector<std::vector<design::Feature>> features;
     std::vector<std::vector<double>> totals;
+    std::string failed = {};  // why a run here could not be made (RunJob::may_fail): not asked again
   };
   // The seeds' scatter of the force history at each instant, about their mean (n samples, or
   // fewer where the mean is shorter).
@@ -677,7 +715,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     double value;
     int seeds;
   };
-  const auto ensure = [&](const std::vector<Request>& requests) {
+  const auto ensure = [&](const std::vector<Request>& requests, bool may_fail = false) {
     std::vector<RunJob> batch;
     std::vector<std::pair<std::size_t, std::size_t>> where;  // (mechanism, point) of each job
     for (const auto& q : requests) {
@@ -685,6 +723,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       std::size_t i = 0;
       while (i < list.size() && !same_value(list[i].p, q.value)) ++i;
       if (i == list.size()) list.push_back({q.value, {}, {}});
+      if (!list[i].failed.empty()) continue;
       int queued = 0;
       for (const auto& w : where) queued += w == std::pair{q.mechanism, i} ? 1 : 0;
       for (int k = static_cast<int>(list[i].features.size()) + queued; k < q.seeds; ++k) {
@@ -692,7 +731,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         const auto& mech = lib[q.mechanism];
         mech.apply(s, q.value);
         batch.push_back({std::move(s), o.first_seed + static_cast<std::uint64_t>(k),
-                         fmt::format("{} [{}] {} = {:.17g}", mech.name, mech.what, mech.parameter, q.value), mech.cost_factor});
+                         fmt::format("{} [{}] {} = {:.17g}", mech.name, mech.what, mech.parameter, q.value), mech.cost_factor, true,
+                         may_fail});
         where.push_back({q.mechanism, i});
       }
     }
@@ -700,6 +740,13 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     const RunSet r = run.run(batch);
     for (std::size_t j = 0; j < batch.size(); ++j) {
       auto& pt = points[where[j].first][where[j].second];
+      if (!r.failed[j].empty()) {
+        if (pt.failed.empty()) {
+          out.warnings.push_back(fmt::format("{} at {:.4g} left out of the screening: {}", lib[where[j].first].name, pt.p, r.failed[j]));
+        }
+        pt.failed = r.failed[j];
+        continue;
+      }
       pt.features.push_back(r.features[j]);
       pt.totals.push_back(r.totals[j]);
     }
@@ -759,10 +806,15 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     variants.push_back({m, lib[m].probe});
     if (std::isfinite(lib[m].probe_other)) variants.push_back({m, lib[m].probe_other});
   }
+  // A probe the engine cannot run (RunJob::may_fail) is left out with a warning; the rest go on.
+  const auto drop_unrun = [&](std::vector<Variant>& vs) {
+    std::erase_if(vs, [&](const Variant& v) { return point_of(v.mechanism, v.probe).features.empty(); });
+  };
   {
     std::vector<Request> rq;
     for (const auto& v : variants) rq.push_back({v.mechanism, v.probe, o.signature_seeds});
-    ensure(rq);
+    ensure(rq, true);
+    drop_unrun(variants);
   }
   // The best variant of each mechanism name (a name may have several sub-models) and its entry.
   std::map<std::string, std::pair<std::size_t, CandidateResult>> best_variant;
@@ -830,7 +882,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         rq.push_back({v.mechanism, v.probe, o.signature_seeds});
         what.push_back(fmt::format("{} at {:.4g}", lib[v.mechanism].name, v.probe));
       }
-      ensure(rq);
+      ensure(rq, true);
+      drop_unrun(further);
       for (const auto& v : further) keep_if_better(v, screen(v));
       screened.insert(screened.end(), further.begin(), further.end());
       out.notes.push_back(fmt::format("signatures: probed again at the cap of 1.5 probe steps, which the first probe's screening reached: {}",
@@ -866,7 +919,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     if (!halves.empty()) {
       std::vector<Request> rq;
       for (const auto& v : halves) rq.push_back({v.mechanism, v.probe, o.signature_seeds});
-      ensure(rq);
+      ensure(rq, true);
+      drop_unrun(halves);
       for (const auto& v : halves) keep_if_better(v, screen(v));
       screened.insert(screened.end(), halves.begin(), halves.end());
       out.notes.push_back(fmt::format("signatures: probed again at half the step, where the probe crossed a threshold the recording did "
@@ -901,7 +955,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     if (!weak.empty()) {
       std::vector<Request> rq;
       for (const auto& v : weak) rq.push_back({v.mechanism, v.probe, o.replicate_seeds});
-      ensure(rq);
+      ensure(rq, true);  // a failed second seed leaves the first
       best_variant.clear();
       for (const auto& v : screened) keep_if_better(v, screen(v));
       out.notes.push_back(fmt::format("signatures: weak beside their probe seeds' noise where they could explain the deviation, measured with {} seeds: {}",
@@ -1490,7 +1544,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         pj.push_back({std::move(s), o.first_seed + static_cast<std::uint64_t>(k),
                       fmt::format("{} [{}] {} = {:.17g} + {} [{}] {} = {:.17g}", best.name, best.what, best.parameter, sel.value, m2.name,
                                   m2.what, m2.parameter, v2),
-                      std::max(best.cost_factor, m2.cost_factor)});
+                      std::max(best.cost_factor, m2.cost_factor), true});
       }
       const RunSet pr = run.run(pj);
       DiagnosisResult::PairTrial trial;

@@ -224,6 +224,17 @@ rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT d
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-concealed-rolling cli:diagnose-control PROPERTIES FIXTURES_REQUIRED diag_recordings)
 set_tests_properties(cli:diagnose-control PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+# A probe the engine cannot run leaves its value out with a warning, and the diagnosis goes on:
+# on the soft tiny flume (E = 0.4 MPa) a size spread of 0.5 takes a small grain past the overlap
+# limit even at half the time step; the concealed rolling resistance still ranks first.
+rampart_cli_test(diagnose-soft-make-recording 0 "tiny-soft-rolling: done \\(seed 77"
+  ARGS simulate ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-soft-rolling.toml --seed 77 --out diag-rec-soft --threads 1 --quiet)
+set_tests_properties(cli:diagnose-soft-make-recording PROPERTIES FIXTURES_SETUP diag_soft_recording)
+rampart_cli_test(diagnose-soft-probe-left-out 0
+  "rank +mechanism.*1 +rolling_resistance .*warning: polydispersity at 0.5 left out of the screening: diagnosis run polydispersity .*DEM run unstable.*wrote diag-soft/diagnosis.json"
+  PRESENT diag-soft/diagnosis.json PRESENT_REGEX "went unstable at a time step of [0-9.e-]+ s and was run again at"
+  ARGS diagnose ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-soft.toml diag-rec-soft/force.csv --out diag-soft --threads 2 --quiet)
+set_tests_properties(cli:diagnose-soft-probe-left-out PROPERTIES FIXTURES_REQUIRED diag_soft_recording)
 # The sequential band: a side-wall friction of 1.0 (tiny.toml's side walls are frictionless)
 # leaves t_peak_s at +4.5σ with five seeds, inside their 6.6σ gate; the ensemble grows to 10
 # seeds (gate 4.1σ) and the deviation is called. Without the extension (--max-seeds 5) the same
