@@ -699,7 +699,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   };
   const auto chi2_of_means = [&](const design::Evaluation& e) { return design::MisfitValue{chi2_without(e, none_left_out)}; };
   // A point's χ² with `own_sd` its scatter (own_scatter, or its seeds' for a point of its own).
+  // A value the engine could not run on every seed (Point::failed) explains nothing.
   const auto chi2_at = [&](const Point& p, std::vector<double> own_sd) {
+    if (!p.failed.empty()) return std::numeric_limits<double>::infinity();
     return chi2_without({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size()), std::move(own_sd)},
                         none_left_out);
   };
@@ -742,7 +744,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       auto& pt = points[where[j].first][where[j].second];
       if (!r.failed[j].empty()) {
         if (pt.failed.empty()) {
-          out.warnings.push_back(fmt::format("{} at {:.4g} left out of the screening: {}", lib[where[j].first].name, pt.p, r.failed[j]));
+          out.warnings.push_back(fmt::format("{} at {:.4g} left out (of the screening, and as a value to confirm or refine): a run there "
+                                             "could not be made: {}", lib[where[j].first].name, pt.p, r.failed[j]));
         }
         pt.failed = r.failed[j];
         continue;
@@ -766,6 +769,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // variance with the point's own seed scatter where it exceeds the ensemble's (two seeds or
   // more; with fewer, the ensemble's).
   const auto chi2_sd_at = [&](const Point& p, std::vector<double> own_sd) {
+    if (!p.failed.empty()) return 0.0;
     const auto mean = design::mean_series(p.totals);
     MeanNoise noise;
     if (p.features.size() >= 2) noise.feature_sd = seed_scatter(p.features), noise.var_t = instant_variance(p.totals, mean);
@@ -779,7 +783,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   const auto own_scatter = [&](std::size_t m, double x) {
     std::vector<std::vector<design::ScatterSample>> samples(out.before.size());
     for (const auto& p : points[m]) {
-      if (p.features.size() < 2 || same_value(p.p, lib[m].nominal)) continue;
+      if (p.features.size() < 2 || !p.failed.empty() || same_value(p.p, lib[m].nominal)) continue;
       const auto s = seed_scatter(p.features);
       for (std::size_t i = 0; i < s.size(); ++i) samples[i].push_back({p.p, s[i], static_cast<int>(p.features.size())});
     }
@@ -808,7 +812,10 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   }
   // A probe the engine cannot run (RunJob::may_fail) is left out with a warning; the rest go on.
   const auto drop_unrun = [&](std::vector<Variant>& vs) {
-    std::erase_if(vs, [&](const Variant& v) { return point_of(v.mechanism, v.probe).features.empty(); });
+    std::erase_if(vs, [&](const Variant& v) {
+      const Point& pt = point_of(v.mechanism, v.probe);
+      return pt.features.empty() || !pt.failed.empty();
+    });
   };
   {
     std::vector<Request> rq;
@@ -955,7 +962,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     if (!weak.empty()) {
       std::vector<Request> rq;
       for (const auto& v : weak) rq.push_back({v.mechanism, v.probe, o.replicate_seeds});
-      ensure(rq, true);  // a failed second seed leaves the first
+      ensure(rq, true);
+      drop_unrun(screened);
       best_variant.clear();
       for (const auto& v : screened) keep_if_better(v, screen(v));
       out.notes.push_back(fmt::format("signatures: weak beside their probe seeds' noise where they could explain the deviation, measured with {} seeds: {}",
@@ -995,7 +1003,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   const auto evaluations_of = [&](std::size_t m) {
     std::vector<design::Evaluation> ev;
     for (const auto& p : points[m]) {
-      if (!p.features.empty()) {
+      if (!p.features.empty() && p.failed.empty()) {
         ev.push_back({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size()), own_scatter(m, p.p)});
       }
     }
@@ -1070,7 +1078,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     const auto confirm = [&](const std::vector<std::size_t>& which) {
       std::vector<Request> rq;
       for (const auto k : which) rq.push_back({order[chosen[k]], chosen_value[k], o.signature_seeds + 1});
-      ensure(rq);
+      ensure(rq, true);  // a value that cannot be run scores χ² = ∞ (chi2_at): not confirmed as explaining
       for (const auto k : which) {
         auto& c = out.candidates[chosen[k]];
         const Point& pt = point_of(order[chosen[k]], chosen_value[k]);

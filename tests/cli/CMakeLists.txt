@@ -231,7 +231,7 @@ rampart_cli_test(diagnose-soft-make-recording 0 "tiny-soft-rolling: done \\(seed
   ARGS simulate ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-soft-rolling.toml --seed 77 --out diag-rec-soft --threads 1 --quiet)
 set_tests_properties(cli:diagnose-soft-make-recording PROPERTIES FIXTURES_SETUP diag_soft_recording)
 rampart_cli_test(diagnose-soft-probe-left-out 0
-  "rank +mechanism.*1 +rolling_resistance .*warning: polydispersity at 0.5 left out of the screening: diagnosis run polydispersity .*DEM run unstable.*wrote diag-soft/diagnosis.json"
+  "rank +mechanism.*1 +rolling_resistance .*warning: polydispersity at 0.5 left out .*a run there could not be made: diagnosis run polydispersity .*DEM run unstable.*wrote diag-soft/diagnosis.json"
   PRESENT diag-soft/diagnosis.json PRESENT_REGEX "went unstable at a time step of [0-9.e-]+ s and was run again at"
   ARGS diagnose ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-soft.toml diag-rec-soft/force.csv --out diag-soft --threads 2 --quiet)
 set_tests_properties(cli:diagnose-soft-probe-left-out PROPERTIES FIXTURES_REQUIRED diag_soft_recording)
