@@ -1079,6 +1079,20 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       std::vector<Request> rq;
       for (const auto k : which) rq.push_back({order[chosen[k]], chosen_value[k], o.signature_seeds + 1});
       ensure(rq, true);  // a value that cannot be run scores χ² = ∞ (chi2_at): not confirmed as explaining
+      // An estimate the engine cannot run is confirmed at the candidate's screened probe instead,
+      // which ran (a linear signature overshoots a response that grows faster: polydispersity
+      // with the count kept adds mass as 1 + w², and a LIGGGHTS spread of 0.5 screened to
+      // w = 0.71, which failed, from probes at 0.5 and 0.6, which ran).
+      rq.clear();
+      for (const auto k : which) {
+        const auto& c = out.candidates[chosen[k]];
+        if (point_of(order[chosen[k]], chosen_value[k]).failed.empty() || same_value(c.probe, chosen_value[k])) continue;
+        out.notes.push_back(fmt::format("confirmation: {} could not be run at its estimate {:.4g}; confirmed at its probe {:.4g} instead",
+                                        c.mechanism, chosen_value[k], c.probe));
+        chosen_value[k] = c.probe;
+        rq.push_back({order[chosen[k]], chosen_value[k], o.signature_seeds + 1});
+      }
+      ensure(rq, true);
       for (const auto k : which) {
         auto& c = out.candidates[chosen[k]];
         const Point& pt = point_of(order[chosen[k]], chosen_value[k]);
@@ -1249,13 +1263,14 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   if (!explains) {
     out.verdict = "unexplained";
     for (const auto* d : significant) out.unexplained_features.push_back(d->name);
-    out.summary = fmt::format("The recording departs from the simulation: {}. No candidate mechanism explains it: the best, {}, reduces χ² "
-                              "by only {:.3g} (9 would be a 3σ effect). Features left unexplained: {}.",
+    const double reduction = out.candidates.empty()                   ? 0.0
+                             : out.candidates.front().confirmed_chi2 ? out.chi2_nominal - *out.candidates.front().confirmed_chi2
+                                                                     : out.candidates.front().delta_chi2;
+    out.summary = fmt::format("The recording departs from the simulation: {}. No candidate mechanism explains it: the best, {}, {}. "
+                              "Features left unexplained: {}.",
                               where_text(), out.candidates.empty() ? "none" : out.candidates.front().mechanism,
-                              out.candidates.empty() ? 0.0
-                              : out.candidates.front().confirmed_chi2
-                                  ? out.chi2_nominal - *out.candidates.front().confirmed_chi2
-                                  : out.candidates.front().delta_chi2,
+                              std::isfinite(reduction) ? fmt::format("reduces χ² by only {:.3g} (9 would be a 3σ effect)", reduction)
+                                                       : std::string("could not be run where the screening put it (see the warnings)"),
                               fmt::join(out.unexplained_features, ", "));
     return finish();
   }
@@ -1281,10 +1296,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   }
   // A discrete mechanism has nothing to fit: its value is the one confirmed.
   for (int e = 0; e < o.fit_evaluations && next && !best.discrete; ++e) {
-    ensure({{best_index, *next, o.signature_seeds + 1}});
+    ensure({{best_index, *next, o.signature_seeds + 1}}, true);  // a value that cannot be run is left out of the surrogate
     next = next_value();
   }
   for (const auto& p : pts) {
+    if (!p.failed.empty()) continue;
     FitPoint fp;
     fp.value = p.p;
     fp.chi2 = chi2_at(p, own_scatter(best_index, p.p));
