@@ -238,8 +238,9 @@ struct RunJob {
   // A candidate's run (a mechanism applied by the diagnosis, not the scenario as given) that goes
   // unstable is run again at the engine's suggested time step (run_scenario_rerunning_unstable).
   bool retry_unstable = false;
-  // A probe run that stays unstable leaves its value out instead of ending the diagnosis: a
-  // re-probe of polydispersity at w = 0.71 on flume-A (grains 0.29–1.71 d̄ of soft Hertz spheres,
+  // A candidate run that stays unstable (in the screening, confirmation, refinement, ties or fit;
+  // ensure's may_fail) leaves its value out instead of ending the diagnosis: a re-probe of
+  // polydispersity at w = 0.71 on flume-A (grains 0.29–1.71 d̄ of soft Hertz spheres,
   // E = 5 MPa) reached an overlap of 0.4 of the small grains' radius in the impact at 1.3e-5 s
   // and again at a quarter of that step — the model's softness, not the time step — and had ended
   // the diagnosis of a LIGGGHTS recording with a size spread of 0.5.
@@ -1185,7 +1186,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
             if (const auto x = next_value_of(order[r])) rq.push_back({order[r], *x, o.signature_seeds + 1}), ++steps[k];
           }
           if (rq.empty()) break;
-          ensure(rq);
+          ensure(rq, true);  // a value that cannot be run scores χ² = ∞ (chi2_at)
           for (const auto r : race) score_runs(r);
         }
         std::vector<std::string> moved;
@@ -1228,7 +1229,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
           if (!costly(lead)) tied.insert(tied.begin(), lead);
           std::vector<Request> rq;
           for (const auto r : tied) rq.push_back({order[r], standing(r).p, o.tie_seeds});
-          ensure(rq);
+          ensure(rq, true);  // a value that cannot be run scores χ² = ∞ (chi2_at)
           std::vector<std::string> after;
           for (const auto r : tied) {
             auto& c = out.candidates[r];
