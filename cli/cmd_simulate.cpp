@@ -68,10 +68,11 @@ int run_simulate(const SimulateOptions& o) {
     const double n = static_cast<double>(sim.particles().size());
     const double flow_steps = std::ceil(sc.duration_s / sim.time_step_s());
     const double settle_steps = sc.settles_first() ? std::ceil(sc.settle.max_time_s / sim.time_step_s()) : 0.0;
-    std::printf("%s: %zu spheres, time step %.3g s (recommended %.3g s before the safety factor)\n"
+    std::printf("%s: %zu spheres, time step %.3g s (the engine's automatic step: %.3g s)\n"
                 "flow: %.0f steps = %.3g particle-steps; settling: at most %.0f steps (%.3g s)\n",
                 sc.name.c_str(), sim.particles().size(), sim.time_step_s(), sim.recommended_time_step_s(), flow_steps,
                 flow_steps * n, settle_steps, sc.settle.max_time_s);
+    if (const auto w = data::time_step_warning(sim.time_step_s(), sim.recommended_time_step_s())) std::printf("warning: %s\n", w->c_str());
     // Measured on the 2-core development machine: flume-A at 5.6 M particle-steps/s on one
     // thread, 7.3 M on two (docs/benchmarks.md); a rough guide, not a promise.
     std::printf("estimated wall time of the flow on this kind of machine: %s (1 thread), %s (2 threads)\n",

@@ -376,6 +376,10 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   std::vector<std::string> lib_notes;
   auto lib = mechanism_library(sc, &lib_notes);
   for (auto& n : lib_notes) out.notes.push_back(n);
+  if (sc.time_step_s > 0.0) {  // an explicit step: every run of the diagnosis takes it
+    const auto sim = engine::Simulation::create(build_simulation_spec(sc, sc.seed, 1));
+    if (const auto w = time_step_warning(sim.time_step_s(), sim.recommended_time_step_s())) out.warnings.push_back("scenario: " + *w);
+  }
   if (!o.mechanisms.empty()) {
     for (const auto& m : o.mechanisms) {
       if (std::find(mechanism_names().begin(), mechanism_names().end(), m) == mechanism_names().end()) {

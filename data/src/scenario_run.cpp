@@ -140,6 +140,16 @@ void hold_at_rest(const Scenario& sc, double window_s, design::RunRecord& rec) {
 
 }  // namespace
 
+std::optional<std::string> time_step_warning(double dt_s, double dt_recommended_s) {
+  // A relative margin for the rounding of a step written with few digits.
+  if (!(dt_s > dt_recommended_s * (1.0 + 1e-6))) return std::nullopt;
+  return fmt::format("time step {:.3g} s is {:.3g} times the engine's automatic step of {:.3g} s for this scenario (from its "
+                     "stiffest contact and [run] time_step_safety, docs/engine.md): contacts are resolved by fewer steps than the "
+                     "engine asks for, and an impact may lose accuracy or go unstable; set [run] time_step_s = 0 (automatic) or at "
+                     "most {:.3g} s",
+                     dt_s, dt_s / dt_recommended_s, dt_recommended_s, dt_recommended_s);
+}
+
 RunResult run_scenario_rerunning_unstable(const Scenario& scenario, std::uint64_t seed, int threads, const RunControl& control,
                                           int max_reruns, const std::function<void(const Instability&)>& on_rerun) {
   std::optional<Scenario> smaller;  // the scenario at the suggested step, once it was needed
@@ -162,6 +172,7 @@ RunResult run_scenario(const Scenario& sc, std::uint64_t seed, int threads, cons
   out.seed = seed;
   out.threads = sim.threads();
   out.dt_s = sim.time_step_s();
+  out.dt_recommended_s = sim.recommended_time_step_s();
   const auto stopped = [&] { return control.stop && control.stop->load(); };
   double last_progress = -1e9;
   const auto report = [&](std::string_view phase, double t, double t_end) {

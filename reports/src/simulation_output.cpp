@@ -118,6 +118,7 @@ ordered_json simulation_summary_json(const data::Scenario& sc, const data::RunRe
   ordered_json warnings = ordered_json::array();
   if (sc.quick) warnings.push_back("quick variant: coarser than the validation case; numbers are for tests, not design");
   if (!sc.coarse_grained.empty()) warnings.push_back("coarse-grained particles: " + sc.coarse_grained);
+  if (const auto w = data::time_step_warning(run.dt_s, run.dt_recommended_s)) warnings.push_back(*w);
   if (run.partial) warnings.push_back(fmt::format("partial: interrupted at t = {:.4f} s of {} s", run.t_end_s, sc.duration_s));
   j["warnings"] = warnings;
   return j;

@@ -148,6 +148,11 @@ rampart_cli_test(report-recording-needs-simulation 2 "--recording: only for a si
 rampart_cli_test(report-simulation 0 "report written: sim-report.pdf \\([0-9] pages\\).*sim-report-force.csv" PRESENT sim-report.pdf
   ARGS report sim-tiny/summary.json --out sim-report.pdf --recording sim-tiny/force.csv --lambda 10)
 set_tests_properties(cli:report-simulation PROPERTIES DEPENDS cli:simulate-tiny)
+# An explicit step past the engine's automatic one runs, and says so in the summary and the dry run.
+rampart_cli_test(simulate-long-step-warns 0 "tiny-long-step: done.*warning: time step 0.0002 s is 4.8[0-9] times the engine's automatic step of 4.1[0-9]e-05 s.*wrote sim-long-step/summary.json"
+  PRESENT sim-long-step/summary.json ARGS simulate ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-long-step.toml --out sim-long-step --duration 0.3 --threads 1)
+rampart_cli_test(simulate-dry-run-long-step-warns 0 "time step 0.0002 s \\(the engine's automatic step: 4.1[0-9]e-05 s\\).*warning: time step 0.0002 s is 4.8"
+  ARGS simulate ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-long-step.toml --dry-run)
 rampart_cli_test(simulate-dry-run 0 "flume-a: 8000 spheres, time step 4e-05 s.*flow: 62500 steps = 5e\\+08 particle-steps.*estimated wall time"
   ARGS simulate flume-a --dry-run)
 

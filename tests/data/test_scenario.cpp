@@ -284,6 +284,15 @@ TEST_CASE("a varied scenario that goes unstable is run again at the suggested ti
   CHECK(run.record.m_retained_kg.has_value());
 }
 
+TEST_CASE("an explicit time step longer than the engine's automatic one is warned about, with the ratio and the limit") {
+  CHECK_FALSE(data::time_step_warning(4.0e-5, 4.13e-5).has_value());
+  CHECK_FALSE(data::time_step_warning(4.13e-5, 4.13e-5).has_value());
+  const auto w = data::time_step_warning(2.0e-4, 4.13e-5);
+  REQUIRE(w.has_value());
+  CHECK(w->find("time step 0.0002 s is 4.84 times the engine's automatic step of 4.13e-05 s") != std::string::npos);
+  CHECK(w->find("time_step_s = 0 (automatic) or at most 4.13e-05 s") != std::string::npos);
+}
+
 TEST_CASE("every embedded scenario builds and steps: particles inserted, no overlap, a finite time step") {
   for (const auto& name : data::embedded_scenario_names()) {
     CAPTURE(name);
@@ -292,6 +301,8 @@ TEST_CASE("every embedded scenario builds and steps: particles inserted, no over
     CHECK(sim.particles().size() > 1000);
     CHECK(sim.time_step_s() > 1e-7);
     CHECK(sim.time_step_s() < 1e-3);
+    // An embedded scenario's explicit step (flume-a: the peer's) is within the engine's own.
+    CHECK_FALSE(data::time_step_warning(sim.time_step_s(), sim.recommended_time_step_s()).has_value());
     sim.step(5);
     // Inserted particles start apart; a settled packing keeps its own small overlaps.
     CHECK(sim.last_step().max_overlap_fraction < (s.packing_file.empty() ? 0.01 : 0.1));

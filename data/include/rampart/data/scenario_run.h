@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <rampart/data/scenario.h>
@@ -37,6 +38,7 @@ struct RunResult {
   double settle_time_s = 0.0;
   std::uint64_t settle_steps = 0, flow_steps = 0;
   double dt_s = 0.0;
+  double dt_recommended_s = 0.0;  // the engine's automatic step for this scenario
   double wall_s = 0.0;
   std::size_t n_particles = 0;   // at t = 0
   std::size_t n_deleted = 0;     // left through the outflow
@@ -45,6 +47,12 @@ struct RunResult {
   int threads = 0;
   std::uint64_t seed = 0;
 };
+
+// A warning when an explicit time step (the scenario's time_step_s) is longer than the engine's
+// automatic one, which the run then does not respect; nothing when it is within it. The run may
+// still complete (the automatic step is conservative), but its contacts are resolved by fewer
+// steps than the engine asks for and an impact may go unstable or lose accuracy.
+std::optional<std::string> time_step_warning(double dt_s, double dt_recommended_s);
 
 // How a run of this scenario is summarised (its late window and arrival threshold).
 design::SummaryOptions summary_options(const Scenario& scenario);

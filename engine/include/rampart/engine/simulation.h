@@ -66,7 +66,9 @@ class Simulation {
 
   double time_s() const;
   double time_step_s() const;
-  double recommended_time_step_s() const;  // from the stiffest contact, before the safety factor
+  // The automatic step: the spec's safety factor times the smallest sphere's Rayleigh time (Hertz),
+  // and at most a tenth of the shortest contact at the impact speed. An explicit step may differ.
+  double recommended_time_step_s() const;
   std::uint64_t steps() const;
   int threads() const;
   const ParticleArrays& particles() const;  // in solver order (sorted by cell); use `id`
