@@ -280,8 +280,20 @@ struct Runner {
                         const auto& in = jobs_in[k];
                         // No thread count: the engine's results do not depend on it (docs/engine.md).
                         const std::string key = fmt::format("build {} | scenario {} | {} | seed {}", build, scenario_hash, in.label, in.seed);
+                        const int reruns_allowed = in.retry_unstable ? max_unstable_reruns : 0;
+                        const auto fail = [&](const std::string& message, bool hit) {
+                          std::lock_guard lock(m);
+                          out.failed[k] = fmt::format("diagnosis run {} (seed {}): {}", in.label, in.seed, message);
+                          ++done;
+                          hits += hit ? 1 : 0;
+                          fresh_cost += hit ? 0.0 : in.cost;
+                        };
                         std::optional<design::RunRecord> rec;
                         if (cache) rec = cache->load(key);
+                        // A run that must not fail is made again, for the engine's own account of it.
+                        if (!rec && cache && in.may_fail) {
+                          if (const auto message = cache->load_failure(key, reruns_allowed)) return fail(*message, true);
+                        }
                         const bool hit = rec.has_value();
                         if (!rec) {
                           RunControl c;
@@ -293,16 +305,14 @@ struct Runner {
                           };
                           std::optional<RunResult> ran;
                           try {
-                            ran = run_scenario_rerunning_unstable(in.scenario, in.seed, threads, c,
-                                                                  in.retry_unstable ? max_unstable_reruns : 0, rerun);
+                            ran = run_scenario_rerunning_unstable(in.scenario, in.seed, threads, c, reruns_allowed, rerun);
                           } catch (const Instability& e) {
-                            const std::string what = fmt::format("diagnosis run {} (seed {}): {}", in.label, in.seed, e.what());
-                            if (!in.may_fail) throw Instability(what, e.time_step_s, e.suggested_time_step_s);
-                            std::lock_guard lock(m);
-                            out.failed[k] = what;
-                            ++done;
-                            fresh_cost += in.cost;
-                            return;
+                            if (!in.may_fail) {
+                              throw Instability(fmt::format("diagnosis run {} (seed {}): {}", in.label, in.seed, e.what()), e.time_step_s,
+                                                e.suggested_time_step_s);
+                            }
+                            if (cache) cache->store_failure(key, reruns_allowed, e.what());
+                            return fail(e.what(), false);
                           }
                           auto& r = *ran;
                           if (r.partial) throw InputError("diagnosis interrupted");

@@ -73,7 +73,7 @@ std::optional<design::RunRecord> RunCache::load(const std::string& key) const {
   } catch (const json::exception&) {
     return std::nullopt;  // written by an interrupted run of an older build: run again
   }
-  if (j.value("key", std::string()) != key) return std::nullopt;
+  if (j.value("key", std::string()) != key || !j.contains("force")) return std::nullopt;
   design::RunRecord r;
   const auto& f = j.at("force");
   r.force.t_s = series(f.at("t_s"));
@@ -127,6 +127,24 @@ void RunCache::store(const std::string& key, const design::RunRecord& r) const {
                   {"g_mps2", r.g_mps2},
                   {"barrier_width_m", r.barrier_width_m}};
   write_file_atomically(dir_ / (fnv1a64_hex(key) + ".json"), j.dump());
+}
+
+void RunCache::store_failure(const std::string& key, int reruns, const std::string& message) const {
+  const json j = {{"key", key}, {"failed", message}, {"reruns", reruns}};
+  write_file_atomically(dir_ / (fnv1a64_hex(key) + ".json"), j.dump());
+}
+
+std::optional<std::string> RunCache::load_failure(const std::string& key, int reruns) const {
+  const auto text = read_file_if_readable(dir_ / (fnv1a64_hex(key) + ".json"));
+  if (!text) return std::nullopt;
+  json j;
+  try {
+    j = json::parse(*text);
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
+  if (j.value("key", std::string()) != key || !j.contains("failed") || j.value("reruns", -1) < reruns) return std::nullopt;
+  return j.at("failed").get<std::string>();
 }
 
 }  // namespace rampart::data

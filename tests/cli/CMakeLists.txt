@@ -238,8 +238,17 @@ set_tests_properties(cli:diagnose-soft-make-recording PROPERTIES FIXTURES_SETUP 
 rampart_cli_test(diagnose-soft-probe-left-out 0
   "rank +mechanism.*1 +rolling_resistance .*warning: polydispersity at 0.5 left out .*a run there could not be made: diagnosis run polydispersity .*DEM run unstable.*wrote diag-soft/diagnosis.json"
   PRESENT diag-soft/diagnosis.json PRESENT_REGEX "went unstable at a time step of [0-9.e-]+ s and was run again at"
-  ARGS diagnose ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-soft.toml diag-rec-soft/force.csv --out diag-soft --threads 2 --quiet)
-set_tests_properties(cli:diagnose-soft-probe-left-out PROPERTIES FIXTURES_REQUIRED diag_soft_recording)
+  ARGS diagnose ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-soft.toml diag-rec-soft/force.csv --out diag-soft --threads 2 --quiet
+       --run-cache diag-soft-cache)
+# Again with the same cache: every run is reused, the failed probe too (not run again), and the
+# verdict and warning are the same.
+rampart_cli_test(diagnose-soft-failure-cached 0
+  "rank +mechanism.*1 +rolling_resistance .*warning: polydispersity at 0.5 left out .*a run there could not be made: diagnosis run polydispersity .*DEM run unstable.*wrote diag-soft-again/diagnosis.json"
+  PRESENT diag-soft-again/diagnosis.json PRESENT_REGEX "\"runs\": 0,"
+  ARGS diagnose ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-soft.toml diag-rec-soft/force.csv --out diag-soft-again --threads 2 --quiet
+       --run-cache diag-soft-cache)
+set_tests_properties(cli:diagnose-soft-probe-left-out cli:diagnose-soft-failure-cached PROPERTIES FIXTURES_REQUIRED diag_soft_recording)
+set_tests_properties(cli:diagnose-soft-failure-cached PROPERTIES DEPENDS cli:diagnose-soft-probe-left-out)
 # The sequential band: a side-wall friction of 1.0 (tiny.toml's side walls are frictionless)
 # leaves t_peak_s at +4.5σ with five seeds, inside their 6.6σ gate; the ensemble grows to 10
 # seeds (gate 4.1σ) and the deviation is called. Without the extension (--max-seeds 5) the same

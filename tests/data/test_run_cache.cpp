@@ -49,3 +49,25 @@ TEST_CASE("the run cache gives back the record stored under a key, bit for bit, 
   CHECK(data::RunCache::build_tag() != "unknown");
   fs::remove_all(dir);
 }
+
+TEST_CASE("a failed run is kept with its message, found only by a diagnosis that allows no more reruns than were tried") {
+  const auto dir = fs::temp_directory_path() / "rampart-run-cache-failure-test";
+  fs::remove_all(dir);
+  const data::RunCache cache(dir);
+  const std::string key = "build x | scenario 1 | polydispersity 0.5 | seed 2";
+  cache.store_failure(key, 1, "DEM run unstable at t = 0.31 s");
+  CHECK_FALSE(cache.load(key));  // not a record
+  CHECK(cache.load_failure(key, 0) == "DEM run unstable at t = 0.31 s");
+  CHECK(cache.load_failure(key, 1) == "DEM run unstable at t = 0.31 s");
+  CHECK_FALSE(cache.load_failure(key, 2));  // more reruns allowed now: try again
+  CHECK_FALSE(cache.load_failure("build x | scenario 1 | polydispersity 0.5 | seed 3", 0));
+  design::RunRecord r;
+  r.force.t_s = {0.001, 0.002};
+  r.force.total_N = {0.0, 1.0};
+  r.force.cell_N = {{0.0, 1.0}};
+  r.force.cell_height_m = {0.01};
+  cache.store(key, r);  // made after all, with more reruns: the record replaces the failure
+  CHECK(cache.load(key));
+  CHECK_FALSE(cache.load_failure(key, 0));
+  fs::remove_all(dir);
+}

@@ -25,6 +25,12 @@ class RunCache {
   // compared, so a hash collision is a miss, not a wrong run).
   std::optional<design::RunRecord> load(const std::string& key) const;
   void store(const std::string& key, const design::RunRecord& record) const;
+  // A run that could not be made (it went unstable after `reruns` reruns at smaller steps) is
+  // kept too, with the engine's message, so that the next diagnosis does not pay for it again.
+  // load_failure finds it only where it was stored after at least `reruns` reruns: a run tried
+  // with fewer than are now allowed is tried again.
+  void store_failure(const std::string& key, int reruns, const std::string& message) const;
+  std::optional<std::string> load_failure(const std::string& key, int reruns) const;
   const std::filesystem::path& dir() const { return dir_; }
   // Size and modification time of the running executable ("unknown" where it cannot be read).
   static std::string build_tag();
