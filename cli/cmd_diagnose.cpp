@@ -30,6 +30,8 @@ std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
   sub->add_option("RECORDING", o->recording, "Recorded force CSV: t_s and F_total_N and/or F_cell<k>_N, any sampling rate")->required();
   add_optional(*sub, "--probe", o->probe, "Recorded probe CSV: t_s,v_mean_mps,h_flow_m[,n_particles]");
   add_optional(*sub, "--observed", o->observed, "Observed deposit JSON: {\"deposit_height_m\": …, \"retained_mass_kg\": …}");
+  add_optional(*sub, "--gate-time", o->gate_time_s, "Time in the recording's clock at which the gate opened, s (default 0: the record "
+                                                     "starts at the opening, as the scenario's runs do); earlier samples are dropped");
   add_optional(*sub, "--out", o->out, "Output folder (default ./<recording stem>-diagnosis)");
   add_optional(*sub, "--budget-runs", o->budget_runs, "Most scenario runs to spend (default: as planned, about 25 for 9 candidates)");
   add_optional(*sub, "--seeds", o->seeds, "Seeds of the noise-band ensemble and of the verification (default 5)");
@@ -54,6 +56,7 @@ int run_diagnose(const DiagnoseOptions& o) {
   data::RecordingFiles files{o.recording, {}, {}};
   if (o.probe) files.probe_csv = *o.probe;
   if (o.observed) files.observed_json = *o.observed;
+  if (o.gate_time_s) files.gate_time_s = data::check_non_negative(*o.gate_time_s, "--gate-time", "s");
   const double probe_len = sc.probes.empty() ? 0.0 : sc.probes[0].x_max_m - sc.probes[0].x_min_m;
   const data::Recording rec = data::read_recording(files, sc.barrier.load_cells, probe_len);
 

@@ -13,6 +13,7 @@ struct DiagnoseOptions {
   std::optional<double> budget_runs, seeds;
   std::optional<double> max_seeds;
   std::optional<double> signature_seeds;
+  std::optional<double> gate_time_s;
   int threads = 0;
   bool quick = false;
   bool quiet = false;

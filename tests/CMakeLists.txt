@@ -18,6 +18,7 @@ add_executable(rampart_tests
   data/test_hand_check_case.cpp
   data/test_atomic_file.cpp
   data/test_run_cache.cpp
+  data/test_recording.cpp
   data/test_job_runner.cpp
   data/test_liggghts_dump.cpp
   data/test_triangle_mesh.cpp

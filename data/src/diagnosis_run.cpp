@@ -519,7 +519,20 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   out.t_s.assign(rec.force.t_s.begin(), rec.force.t_s.begin() + static_cast<std::ptrdiff_t>(n));
   out.recording_N.assign(rec.force.total_N.begin(), rec.force.total_N.begin() + static_cast<std::ptrdiff_t>(n));
   out.before_mean_N.assign(mean_before.begin(), mean_before.begin() + static_cast<std::ptrdiff_t>(n));
-  out.time_shift_s = design::best_time_shift_s(out.recording_N, out.before_mean_N, out.interval_s, 0.1);
+  constexpr double max_time_shift_s = 0.1;
+  out.time_shift_s = design::best_time_shift_s(out.recording_N, out.before_mean_N, out.interval_s, max_time_shift_s);
+  if (std::abs(out.time_shift_s) > max_time_shift_s - 0.5 * out.interval_s) {
+    out.warnings.push_back(fmt::format(
+        "the recording aligns best with the ensemble mean at the bound of the search, {:+.3g} s: its force comes {} than the "
+        "model's by that much or more. If the recording's clock did not start when the gate opened, give the opening's time with "
+        "--gate-time (the features take t = 0 as the opening); otherwise the {} is part of the mismatch",
+        out.time_shift_s, out.time_shift_s > 0 ? "later" : "earlier", out.time_shift_s > 0 ? "delay" : "lead"));
+  }
+  if (rec_in.files.gate_time_s != 0.0) {
+    out.notes.push_back(fmt::format("recording: t = 0 is the gate's opening at {} s of the recording's clock (--gate-time); the samples "
+                                    "before it were dropped",
+                                    rec_in.files.gate_time_s));
+  }
   {
     const auto k = static_cast<std::ptrdiff_t>(std::llround(out.time_shift_s / out.interval_s));
     std::vector<double> a, b;

@@ -37,6 +37,26 @@ double check_times(const CsvTable& t, std::size_t col, const std::vector<double>
   return median;
 }
 
+// The first sample after the gate's opening (a sample at t stands for the interval that ends at
+// t, so one at the opening itself is still before the flow): it must be the first interval's.
+std::size_t opening_sample(const CsvTable& t, std::size_t col, const std::vector<double>& ts, double interval_s, double gate_time_s) {
+  std::size_t first = 0;
+  while (first < ts.size() && ts[first] - gate_time_s < 0.5 * interval_s) ++first;
+  if (ts.size() - first < 2) {
+    throw InputError(fmt::format("{}: fewer than 2 rows after the gate's opening at t_s = {} s (--gate-time; the record ends at {} s); "
+                                 "allowed: a gate time inside the record",
+                                 t.source(), gate_time_s, ts.back()));
+  }
+  const double start = ts[first] - gate_time_s;
+  if (start > 1.5 * interval_s) {
+    throw InputError(fmt::format("{}: t_s {}: the record starts {:.6g} s after the gate's opening (at t_s = {} s), {:.3g} samples late; "
+                                 "allowed: a record from the opening on (its first sample at most one interval, {:.6g} s, after it): "
+                                 "if the gate opened later in the record's clock, give that time with --gate-time",
+                                 t.where(first, col), ts[first], start, gate_time_s, start / interval_s - 1.0, interval_s));
+  }
+  return first;
+}
+
 }  // namespace
 
 Recording read_recording(const RecordingFiles& files, int expected_cells, double probe_length_m) {
@@ -84,8 +104,18 @@ Recording read_recording(const RecordingFiles& files, int expected_cells, double
   f.t_s = t.numeric_column(tc);
   rec.interval_s = check_times(t, tc, f.t_s);
   for (const auto& [k, c] : cells) f.cell_N.push_back(t.numeric_column(c));
+  if (total) f.total_N = t.numeric_column(*total);
+  // The diagnosis compares the record sample by sample with runs whose first sample is the mean
+  // over the first interval after the gate opened, so the record must start there too.
+  const std::size_t first = opening_sample(t, tc, f.t_s, rec.interval_s, files.gate_time_s);
+  const auto from_first = [&](std::vector<double>& v) {
+    v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(first));
+  };
+  for (double& ti : f.t_s) ti -= files.gate_time_s;
+  from_first(f.t_s);
+  for (auto& cn : f.cell_N) from_first(cn);
   if (total) {
-    f.total_N = t.numeric_column(*total);
+    from_first(f.total_N);
   } else {
     f.total_N.assign(f.t_s.size(), 0.0);
     for (const auto& cn : f.cell_N) {
@@ -114,6 +144,18 @@ Recording read_recording(const RecordingFiles& files, int expected_cells, double
       for (double h : pr.h_flow_m) pr.n_particles.push_back(h > 0.0 ? 1e9 : 0.0);
     }
     pr.mass_kg.assign(pr.t_s.size(), 0.0);  // unknown: the probe's α is not computed from a recording
+    // The same clock as the force record: t = 0 at the gate's opening, nothing before it.
+    std::size_t before = 0;
+    while (before < pr.t_s.size() && pr.t_s[before] - files.gate_time_s < -1e-9) ++before;
+    if (pr.t_s.size() - before < 2) {
+      throw InputError(fmt::format("{}: fewer than 2 rows at or after the gate's opening (--gate-time {} s); allowed: a probe record "
+                                   "that covers the flow",
+                                   p.source(), files.gate_time_s));
+    }
+    for (auto* v : {&pr.t_s, &pr.v_mps, &pr.h_flow_m, &pr.n_particles, &pr.mass_kg}) {
+      v->erase(v->begin(), v->begin() + static_cast<std::ptrdiff_t>(before));
+    }
+    for (double& ti : pr.t_s) ti = std::max(0.0, ti - files.gate_time_s);
     rec.record.probes.push_back(std::move(pr));
   }
   if (files.observed_json) {

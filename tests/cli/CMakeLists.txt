@@ -290,6 +290,12 @@ rampart_cli_test(diagnose-bad-mechanism 2 "--mechanisms rolling: unknown mechani
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --mechanisms rolling)
 rampart_cli_test(diagnose-nonmonotonic 2 "recording-backwards.csv:4:1: t_s 0.002 after 0.003: time must increase strictly"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-backwards.csv)
+rampart_cli_test(diagnose-starts-late 2 "recording-late.csv:2:1: t_s 0.501: the record starts 0.501 s after the gate's opening .*give that time with --gate-time"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-late.csv)
+rampart_cli_test(diagnose-gate-time-past-end 2 "recording-ok.csv: fewer than 2 rows after the gate's opening at t_s = 1 s \\(--gate-time; the record ends at 0.004 s\\)"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --gate-time 1)
+rampart_cli_test(diagnose-gate-time-negative 2 "--gate-time -0.1: must be a finite number >= 0 s"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --gate-time -0.1)
 rampart_cli_test(diagnose-gap 2 "recording-gap.csv:6:1: a gap of 0.003 s before t_s 0.007" ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-gap.csv)
 rampart_cli_test(diagnose-no-unit 2 "recording-no-unit.csv:1:5: column 'F_total' carries no unit suffix"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-no-unit.csv)

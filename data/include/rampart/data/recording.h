@@ -16,6 +16,9 @@ namespace rampart::data {
 struct RecordingFiles {
   std::filesystem::path force_csv;
   std::optional<std::filesystem::path> probe_csv, observed_json;
+  // The recording's time at which the gate opened, s: subtracted from the force and probe times,
+  // and the samples before it dropped, so that t = 0 is the opening, as in the scenario's runs.
+  double gate_time_s = 0.0;
 };
 
 struct Recording {
