@@ -1552,6 +1552,25 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     out.verdict = "explained";
     out.warnings.push_back("quick: the fitted model was not re-run, so the improvement is not shown; run without --quick to verify");
     out.summary = fmt::format("Where: {}. {}. {}, from the signatures and probe runs only (quick).", where_text(), what, fitted);
+    // The screening's χ² is a prediction from one probe seed: the candidates it cannot rule out
+    // (the ones a full diagnosis would still confirm with runs) are named, for a quick answer is
+    // most often wrong among them (docs/diagnosis.md: on a LIGGGHTS cohesion recording the quick
+    // first was particle shape, with cohesion, found by the full diagnosis, within reach).
+    if (o.quick) {
+      const auto lead = std::find_if(out.candidates.begin(), out.candidates.end(), [&](const auto& c) { return c.mechanism == best.name; });
+      std::vector<std::string> contenders;
+      for (const auto& c : out.candidates) {
+        if (c.mechanism == best.name || c.delta_chi2 < 9.0 || design::screening_out_of_reach(c.fit.chi2, lead->fit.chi2)) continue;
+        contenders.push_back(fmt::format("{} (screening χ² {:.3g})", c.mechanism, c.fit.chi2));
+        out.rivals.push_back(c.mechanism);
+      }
+      if (!contenders.empty()) {
+        out.summary += fmt::format(" Caution: the screening cannot rule out {} against {} (χ² {:.3g}): within its noise of one probe "
+                                   "seed; run without --quick to confirm them with runs.",
+                                   fmt::join(contenders, ", "), best.name, lead->fit.chi2);
+        out.notes.push_back(fmt::format("quick: candidates within the screening's noise of the first: {}", fmt::join(contenders, ", ")));
+      }
+    }
     return finish();
   }
   // 5. A pair, only when the fitted mechanism alone leaves features outside the band: the second
