@@ -44,6 +44,23 @@ std::optional<double> optional_number(const json& j) {
   return j.get<double>();
 }
 
+std::filesystem::path entry_path(const std::filesystem::path& dir, const std::string& key) { return dir / (fnv1a64_hex(key) + ".json"); }
+
+// The entry stored under this key, if it is readable and is this key's (the key is kept in the
+// file and compared, so a hash collision is a miss).
+std::optional<json> read_entry(const std::filesystem::path& dir, const std::string& key) {
+  const auto text = read_file_if_readable(entry_path(dir, key));
+  if (!text) return std::nullopt;
+  json j;
+  try {
+    j = json::parse(*text);
+  } catch (const json::exception&) {
+    return std::nullopt;  // written by an interrupted run of an older build: run again
+  }
+  if (j.value("key", std::string()) != key) return std::nullopt;
+  return j;
+}
+
 }  // namespace
 
 RunCache::RunCache(std::filesystem::path dir) : dir_(std::move(dir)) {
@@ -64,16 +81,9 @@ std::string RunCache::build_tag() {
 }
 
 std::optional<design::RunRecord> RunCache::load(const std::string& key) const {
-  const auto path = dir_ / (fnv1a64_hex(key) + ".json");
-  const auto text = read_file_if_readable(path);
-  if (!text) return std::nullopt;
-  json j;
-  try {
-    j = json::parse(*text);
-  } catch (const json::exception&) {
-    return std::nullopt;  // written by an interrupted run of an older build: run again
-  }
-  if (j.value("key", std::string()) != key || !j.contains("force")) return std::nullopt;
+  const auto found = read_entry(dir_, key);
+  if (!found || !found->contains("force")) return std::nullopt;  // none, or a failed run's entry
+  const json& j = *found;
   design::RunRecord r;
   const auto& f = j.at("force");
   r.force.t_s = series(f.at("t_s"));
@@ -126,25 +136,18 @@ void RunCache::store(const std::string& key, const design::RunRecord& r) const {
                   {"slope_deg", r.slope_deg},
                   {"g_mps2", r.g_mps2},
                   {"barrier_width_m", r.barrier_width_m}};
-  write_file_atomically(dir_ / (fnv1a64_hex(key) + ".json"), j.dump());
+  write_file_atomically(entry_path(dir_, key), j.dump());
 }
 
 void RunCache::store_failure(const std::string& key, int reruns, const std::string& message) const {
   const json j = {{"key", key}, {"failed", message}, {"reruns", reruns}};
-  write_file_atomically(dir_ / (fnv1a64_hex(key) + ".json"), j.dump());
+  write_file_atomically(entry_path(dir_, key), j.dump());
 }
 
 std::optional<std::string> RunCache::load_failure(const std::string& key, int reruns) const {
-  const auto text = read_file_if_readable(dir_ / (fnv1a64_hex(key) + ".json"));
-  if (!text) return std::nullopt;
-  json j;
-  try {
-    j = json::parse(*text);
-  } catch (const json::exception&) {
-    return std::nullopt;
-  }
-  if (j.value("key", std::string()) != key || !j.contains("failed") || j.value("reruns", -1) < reruns) return std::nullopt;
-  return j.at("failed").get<std::string>();
+  const auto found = read_entry(dir_, key);
+  if (!found || !found->contains("failed") || found->value("reruns", -1) < reruns) return std::nullopt;
+  return found->at("failed").get<std::string>();
 }
 
 }  // namespace rampart::data
