@@ -519,7 +519,10 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   out.t_s.assign(rec.force.t_s.begin(), rec.force.t_s.begin() + static_cast<std::ptrdiff_t>(n));
   out.recording_N.assign(rec.force.total_N.begin(), rec.force.total_N.begin() + static_cast<std::ptrdiff_t>(n));
   out.before_mean_N.assign(mean_before.begin(), mean_before.begin() + static_cast<std::ptrdiff_t>(n));
-  constexpr double max_time_shift_s = 0.1;
+  // Wide enough for the physical delays seen (LIGGGHTS recordings of flume-A with cohesion,
+  // cdt rolling resistance or side-wall friction align best 0.18–0.21 s later), so that the
+  // bound's warning is left to a clock that did not start at the opening.
+  constexpr double max_time_shift_s = 0.3;
   out.time_shift_s = design::best_time_shift_s(out.recording_N, out.before_mean_N, out.interval_s, max_time_shift_s);
   if (std::abs(out.time_shift_s) > max_time_shift_s - 0.5 * out.interval_s) {
     out.warnings.push_back(fmt::format(
