@@ -1088,21 +1088,25 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (std::size_t r = 0; r < out.candidates.size() && chosen.size() < static_cast<std::size_t>(o.confirm_candidates); ++r) {
       if (out.candidates[r].delta_chi2 >= 9.0) choose(r);
     }
-    // The screening's Δχ² is a linear prediction with its own noise: candidates within 9 (3σ) of
-    // the best are not told apart by it, and the top few by rank may leave out the true one (a
-    // LIGGGHTS recording with sjkr cohesion moved only the deposit and the late load's height:
-    // five candidates lay within Δχ² 6.4, cohesion fifth). Those ties are confirmed as well — up to
-    // `confirm_tied` more cheap ones, not when a run budget is set — so real runs rank them.
+    // The screening's χ² is a linear prediction from one probe seed, with its own noise: the top
+    // few by rank may leave out the true one. Candidates within 9 of the best plus one s.d. of
+    // the two screenings' noise are not told apart by it (a LIGGGHTS recording with sjkr cohesion
+    // moved only the deposit and the late load's height: five candidates lay within Δχ² 6.4,
+    // cohesion fifth; one with restitution 0.2 screened restitution sixth at χ² 19.1 against air
+    // drag's 5.1, Δχ² 13.9 inside that noise's s.d. of 18.7, and air drag was fitted). Those are
+    // confirmed as well — up to `confirm_tied` more cheap ones, in rank order, not when a run
+    // budget is set — so real runs rank them.
     if (!chosen.empty() && o.budget_runs == 0) {
-      const double best_screen = out.candidates[chosen.front()].delta_chi2;
+      const double best_screen = out.candidates[chosen.front()].fit.chi2;
       std::vector<std::string> tied;
       for (std::size_t r = chosen.back() + 1; r < out.candidates.size() && static_cast<int>(tied.size()) < o.confirm_tied; ++r) {
         const auto& c = out.candidates[r];
-        if (c.delta_chi2 < 9.0 || c.delta_chi2 < best_screen - 9.0 || costly(r) || !choose(r)) continue;
-        tied.push_back(fmt::format("{} (Δχ² {:.4g})", c.mechanism, c.delta_chi2));
+        if (c.delta_chi2 < 9.0 || design::screening_out_of_reach(c.fit.chi2, best_screen, 1.0) || costly(r) || !choose(r)) continue;
+        tied.push_back(fmt::format("{} (χ² {:.4g})", c.mechanism, c.fit.chi2));
       }
       if (!tied.empty()) {
-        out.notes.push_back(fmt::format("confirmation: the screening does not tell {} from the best ({:.4g}) by Δχ² 9; confirmed as well",
+        out.notes.push_back(fmt::format("confirmation: the screening does not tell {} from the best (χ² {:.4g}) by 9 plus one s.d. of "
+                                        "their screenings' noise; confirmed as well",
                                         fmt::join(tied, ", "), best_screen));
       }
     }
@@ -1556,8 +1560,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     out.warnings.push_back("quick: the fitted model was not re-run, so the improvement is not shown; run without --quick to verify");
     out.summary = fmt::format("Where: {}. {}. {}, from the signatures and probe runs only (quick).", where_text(), what, fitted);
     // The screening's χ² is a prediction from one probe seed: the candidates it cannot rule out
-    // (the ones a full diagnosis would still confirm with runs) are named, for a quick answer is
-    // most often wrong among them (docs/diagnosis.md: on a LIGGGHTS cohesion recording the quick
+    // even 3 s.d. down are named (the full diagnosis runs those within one s.d.), for a quick
+    // answer is most often wrong among them (docs/diagnosis.md: on a LIGGGHTS cohesion recording the quick
     // first was particle shape, with cohesion, found by the full diagnosis, within reach).
     if (o.quick) {
       const auto lead = std::find_if(out.candidates.begin(), out.candidates.end(), [&](const auto& c) { return c.mechanism == best.name; });

@@ -508,8 +508,8 @@ bool chi2_within_noise(double best, double best_sd, double other, double other_s
   return other - best < std::max(margin, 2.0 * std::hypot(best_sd, other_sd));
 }
 
-bool screening_out_of_reach(double chi2, double chi2_best) {
-  return chi2 - 3.0 * (screening_chi2_sd(chi2) + screening_chi2_sd(chi2_best)) > chi2_best + 9.0;
+bool screening_out_of_reach(double chi2, double chi2_best, double n_sd) {
+  return chi2 - n_sd * (screening_chi2_sd(chi2) + screening_chi2_sd(chi2_best)) > chi2_best + 9.0;
 }
 
 double signature_amplitude_cap(double nominal, double probe, double lo, double hi, bool discrete) {

@@ -373,6 +373,17 @@ TEST_CASE("a costly candidate is left unconfirmed only when its screening is out
   // With the best at 0, out of reach once χ² − 6·√(2χ²) > 9, i.e. beyond √χ² = 3√2 + √27 ≈ 9.44.
   CHECK_FALSE(design::screening_out_of_reach(88.0, 0.0));
   CHECK(design::screening_out_of_reach(90.0, 0.0));
+  // One s.d. (the confirmation's ties): a LIGGGHTS recording with restitution 0.2 screened
+  // restitution at 19.06 against air drag's 5.13: 19.06 − (12.35 + 6.41) = 0.30 < 14.13, within.
+  CHECK_FALSE(design::screening_out_of_reach(19.06, 5.13, 1.0));
+  // peer-02's particle shape is out of reach at one s.d. as at three; so is 60 against 10
+  // (60 − (21.9 + 8.9) = 29.2 > 19), which three s.d. keep.
+  CHECK(design::screening_out_of_reach(231.8, 24.9, 1.0));
+  CHECK(design::screening_out_of_reach(60.0, 10.0, 1.0));
+  CHECK_FALSE(design::screening_out_of_reach(60.0, 10.0));
+  // At zero s.d., the plain rule: more than 9 above.
+  CHECK(design::screening_out_of_reach(9.5, 0.0, 0.0));
+  CHECK_FALSE(design::screening_out_of_reach(8.5, 0.0, 0.0));
 }
 
 TEST_CASE("the search brackets a minimum the surrogate's straight lines would creep towards") {

@@ -43,7 +43,7 @@ struct DiagnosisOptions {
   int ensemble_max_seeds = 15; // extended by ensemble_seeds at a time while a feature is undecided (beyond 3σ, inside the t gate)
   int signature_seeds = 1;    // per candidate, paired with the first ensemble seeds
   int confirm_candidates = 3; // the best of the screening, each re-run at its estimate to rank them by real runs
-  int confirm_tied = 3;       // more cheap candidates confirmed when their screening Δχ² is within 9 of the best's
+  int confirm_tied = 3;       // more cheap candidates confirmed when their screening χ² is within 9 + 1 s.d. of the best's
   int reprobe_capped = 3;     // cheap signatures probed again at their 1.5-step cap when the screening reached it
   int replicate_seeds = 2;    // seeds at the probe of a cheap signature too weak beside one seed's noise for the deviation it could explain
   int refine_steps = 1;       // search steps for each confirmed rival that removes at least half the best's misfit

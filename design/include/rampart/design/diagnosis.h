@@ -181,11 +181,13 @@ std::optional<double> next_search_value(std::vector<double> values_run, const Mi
                                         double bound_hi);
 
 // Whether a candidate's screening χ² is beyond reach of another's: more than 9 above it even
-// 3 s.d. down. A χ² predicted from one paired seed scatters by about 2·√(2χ²) (the sampling
+// `n_sd` s.d. down. A χ² predicted from one paired seed scatters by about 2·√(2χ²) (the sampling
 // s.d. of a non-central χ², per term 4·z²·q, with the seed's noise q taken as 2 in σ² units);
-// the two s.d.s are added rather than combined, so a rival is kept whenever in doubt.
+// the two s.d.s are added rather than combined, so a rival is kept whenever in doubt. Three s.d.
+// where nothing is run on it (a costly candidate left out, a quick answer's caution), one where
+// the answer is to run the candidate (the confirmation's ties, capped in number).
 double screening_chi2_sd(double chi2);
-bool screening_out_of_reach(double chi2, double chi2_best);
+bool screening_out_of_reach(double chi2, double chi2_best, double n_sd = 3.0);
 
 // Whether a run's χ² (other ± other_sd) is not told from the best one's (best ± best_sd): it lies
 // less than max(margin, 2 s.d. of their difference) above it, the s.d.s of independent seeds
