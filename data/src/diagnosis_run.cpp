@@ -890,6 +890,17 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   };
   for (const auto& v : variants) keep_if_better(v, screen(v));
   std::vector<Variant> screened = variants;  // every probe screened, the re-probes below included
+  // Runs further probes with the signature's seeds and screens them beside the others (the
+  // better signature of a mechanism by the information criterion stands); `note` says why.
+  const auto probe_further = [&](std::vector<Variant> more, std::string note) {
+    std::vector<Request> rq;
+    for (const auto& v : more) rq.push_back({v.mechanism, v.probe, o.signature_seeds});
+    ensure(rq, true);
+    drop_unrun(more);
+    for (const auto& v : more) keep_if_better(v, screen(v));
+    screened.insert(screened.end(), more.begin(), more.end());
+    out.notes.push_back(std::move(note));
+  };
   // A signature that wants more than 1.5 probe steps is not screened but bounded: beyond its
   // probe the response need not be linear, and its χ² at the cap says little about the value the
   // recording asks for. Such a cheap, continuous candidate (an effect of 3σ or more) is probed
@@ -914,18 +925,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     std::vector<Variant> further;
     for (std::size_t k = 0; k < capped.size() && static_cast<int>(k) < o.reprobe_capped; ++k) further.push_back(capped[k].second);
     if (!further.empty()) {
-      std::vector<Request> rq;
       std::vector<std::string> what;
-      for (const auto& v : further) {
-        rq.push_back({v.mechanism, v.probe, o.signature_seeds});
-        what.push_back(fmt::format("{} at {:.4g}", lib[v.mechanism].name, v.probe));
-      }
-      ensure(rq, true);
-      drop_unrun(further);
-      for (const auto& v : further) keep_if_better(v, screen(v));
-      screened.insert(screened.end(), further.begin(), further.end());
-      out.notes.push_back(fmt::format("signatures: probed again at the cap of 1.5 probe steps, which the first probe's screening reached: {}",
-                                      fmt::join(what, ", ")));
+      for (const auto& v : further) what.push_back(fmt::format("{} at {:.4g}", lib[v.mechanism].name, v.probe));
+      probe_further(further, fmt::format("signatures: probed again at the cap of 1.5 probe steps, which the first probe's screening "
+                                         "reached: {}",
+                                         fmt::join(what, ", ")));
     }
   }
   // A probe that crossed a threshold the recording did not (design::signature_threshold_features:
@@ -955,15 +959,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                  c.signature_z[crossed.front()]));
     }
     if (!halves.empty()) {
-      std::vector<Request> rq;
-      for (const auto& v : halves) rq.push_back({v.mechanism, v.probe, o.signature_seeds});
-      ensure(rq, true);
-      drop_unrun(halves);
-      for (const auto& v : halves) keep_if_better(v, screen(v));
-      screened.insert(screened.end(), halves.begin(), halves.end());
-      out.notes.push_back(fmt::format("signatures: probed again at half the step, where the probe crossed a threshold the recording did "
-                                      "not: {}",
-                                      fmt::join(what, ", ")));
+      probe_further(halves, fmt::format("signatures: probed again at half the step, where the probe crossed a threshold the recording "
+                                        "did not: {}",
+                                        fmt::join(what, ", ")));
     }
   }
   // A weak signature beside its seeds' noise (design::signature_needs_replicate) is measured
