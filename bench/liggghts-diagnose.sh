@@ -12,6 +12,11 @@
 # every diagnosis shares one run cache (RUN_CACHE, default $BENCH_OUT/run-cache): the first costs
 # about 25 minutes on two cores, the next ones 5–15. Prints the effect, the verdict, the mechanism
 # ranked first, the fitted value with its interval, and the share of the misfit removed.
+#
+# Another scenario of the same deck: SCENARIO=FILE and the recording option that makes it, e.g.
+#   SCENARIO=bench/scenarios/flume-a-35.toml bash bench/liggghts-diagnose.sh sw-03-35 58 78 -- \
+#     --slope 35 --sidewall-friction 0.3
+# (a run cache holds each scenario's runs under its own key, so the two may share RUN_CACHE).
 set -euo pipefail
 if [ $# -lt 4 ] || [ "$4" != "--" ]; then
   echo "usage: bash bench/liggghts-diagnose.sh NAME PACKING NOISE_SEED -- RECORDING_OPTIONS..." >&2
@@ -20,13 +25,14 @@ fi
 name=$1 packing=$2 noise_seed=$3
 shift 4
 export OMP_WAIT_POLICY=passive
+scenario=${SCENARIO:-flume-a}
 exe=${RAMPART:-build/cli/rampart}  # another build: RAMPART=path (its runs are cached under its own key)
 out=${BENCH_OUT:-bench-liggghts}
 cache=${RUN_CACHE:-$out/run-cache}
 mkdir -p "$out"
 python3 bench/liggghts_recording.py "$out" "$name" "$@" --packing "$packing" --noise-seed "$noise_seed" --np "$(nproc)"
 start=$(date +%s)
-"$exe" diagnose flume-a "$out/$name.force.csv" --probe "$out/$name.probe.csv" --observed "$out/$name.observed.json" \
+"$exe" diagnose "$scenario" "$out/$name.force.csv" --probe "$out/$name.probe.csv" --observed "$out/$name.observed.json" \
   --out "$out/$name-diag" --run-cache "$cache" --quiet > "$out/$name-diag.log"
 end=$(date +%s)
 python3 - "$out/$name.effect.json" "$out/$name-diag/diagnosis.json" $((end - start)) <<'EOF'

@@ -12,8 +12,8 @@ then writes what a lab hands over, as the peer recordings are (SCENARIO.md §6):
 
   python3 bench/liggghts_recording.py OUT_DIR NAME [--particle-friction MU] [--basal-friction MU]
       [--sidewall-friction MU] [--restitution E] [--cohesion K_J_per_m3] [--rolling-epsd2 MU_R]
-      [--rolling-cdt MU_R] [--size-spread W] [--viscous GAMMA_kg_per_s] [--packing N] [--noise-seed N]
-      [--np RANKS]
+      [--rolling-cdt MU_R] [--size-spread W] [--viscous GAMMA_kg_per_s] [--slope DEG] [--packing N]
+      [--noise-seed N] [--np RANKS]
 
 --size-spread W inserts five equally numerous diameters d·(1 + W·k/2), k = -2..2 (LIGGGHTS-PUBLIC
 3.8 templates take one constant radius each), by count as the deck does: the count and the mean
@@ -22,12 +22,17 @@ diameter are kept, the mass rises by the mean of (1 + W·k/2)^3.
 --viscous GAMMA adds LAMMPS's `fix viscous`, a force −γ·v on every grain from insertion on (γ in
 kg/s, the same for every grain): the one drag a LIGGGHTS-PUBLIC deck has without a CFD coupling.
 
+--slope DEG tilts the chute to another angle (the deck's gravity g·(sin θ, 0, −cos θ), SCENARIO.md §1:
+30°): not a concealed effect but another scenario, to diagnose with a scenario file of that slope
+(bench/scenarios/flume-a-35.toml for 35°). It is written to NAME.effect.json as `slope_deg`.
+
 --packing N draws another packing (the insertion seeds of the deck, shifted to the N-th primes
 after them); the deck's own is N = 0. Needs the Debian package `liggghts` (installed if missing,
 as bench/compare_liggghts.sh does). A benchmark tool: the diagnosis never runs LIGGGHTS.
 """
 import argparse
 import json
+import math
 import os
 import random
 import re
@@ -133,6 +138,13 @@ def edit_deck(text, a):
         text = re.sub(r"^(fix integr all nve/sphere)$", lambda m: m.group(1) + f"\nfix visc all viscous {a.viscous:.10g}",
                       text, count=1, flags=re.M)
         effect["viscous_gamma_kg_per_s"] = a.viscous
+    if a.slope is not None:
+        th = math.radians(a.slope)
+        text, n = re.subn(r"^fix gravi all gravity 9.81 vector .*$",
+                          f"fix gravi all gravity 9.81 vector {math.sin(th):.12f} 0.0 {-math.cos(th):.12f}", text, flags=re.M)
+        if n != 1:
+            sys.exit("liggghts_recording: the deck's gravity line was not found")
+        effect["slope_deg"] = a.slope
     if a.packing:
         for seed in re.findall(r"\b(15485863|32452843|49979687)\b", text):
             text = text.replace(seed, str(next_prime(int(seed), a.packing)), 1)
@@ -172,12 +184,15 @@ def main():
     for flag in ("particle-friction", "basal-friction", "sidewall-friction", "restitution", "cohesion",
                  "rolling-epsd2", "rolling-cdt", "size-spread", "viscous"):
         p.add_argument("--" + flag, type=float)
+    p.add_argument("--slope", type=float, help="chute angle in degrees (the deck's is 30)")
     p.add_argument("--packing", type=int, default=0)
     p.add_argument("--noise-seed", type=int, default=1)
     p.add_argument("--np", type=int, default=1)
     a = p.parse_args()
     if a.size_spread is not None and not 0.0 <= a.size_spread < 1.0:
         p.error(f"--size-spread {a.size_spread}: the smallest diameter d·(1 - W) must stay positive; allowed 0 <= W < 1")
+    if a.slope is not None and not 0.0 < a.slope < 90.0:
+        p.error(f"--slope {a.slope}: the chute angle in degrees; allowed 0 < DEG < 90")
     if a.viscous is not None and not a.viscous > 0.0:
         p.error(f"--viscous {a.viscous}: a damping coefficient in kg/s; allowed > 0")
     if shutil.which("liggghts") is None:

@@ -155,6 +155,10 @@ rampart_cli_test(simulate-dry-run-long-step-warns 0 "time step 0.0002 s \\(the e
   ARGS simulate ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-long-step.toml --dry-run)
 rampart_cli_test(simulate-dry-run 0 "flume-a: 8000 spheres, time step 4e-05 s.*flow: 62500 steps = 5e\\+08 particle-steps.*estimated wall time"
   ARGS simulate flume-a --dry-run)
+# The benchmarks' second scenario (flume-A tilted to 35°, docs/diagnosis.md "Another slope")
+# stays loadable as the scenario format moves on.
+rampart_cli_test(simulate-dry-run-bench-35 0 "flume-a-35: 8000 spheres, time step 4e-05 s.*flow: 62500 steps"
+  ARGS simulate ${PROJECT_SOURCE_DIR}/bench/scenarios/flume-a-35.toml --dry-run)
 
 # Design runs (issue 6): the tiny synthetic case end to end — model at 1:10, two seeds,
 # upscaled, analytical models beside the DEM, design.json, the report.
