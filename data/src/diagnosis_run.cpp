@@ -1139,6 +1139,95 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     std::vector<std::size_t> cheap, dear;
     for (std::size_t k = 0; k < chosen.size(); ++k) (costly(chosen[k]) ? dear : cheap).push_back(k);
     confirm(cheap);
+    // A name with two sub-models (rolling resistance: cdt and epsd2) is ranked by the better of
+    // their screenings, yet where the two screen within 9 plus one s.d. of their noise the linear
+    // screening does not tell which one the recording holds. The other is confirmed too, at its
+    // own estimate, and the better confirmed stands for the name. Why: a LIGGGHTS recording of
+    // flume-A at 35° with cdt rolling resistance 0.15 screened epsd2 first for the name; epsd2,
+    // confirmed at 0.155 and refined to 0.096, scored χ² 183 against the clumps' 87, and the
+    // clumps were fitted — while Rampart with cdt 0.15 leaves that recording inside its band
+    // (every feature within 1.4σ). Cheap sub-models only; not under a run budget.
+    if (o.budget_runs == 0) {
+      struct Sibling {
+        std::size_t rank, entry;
+        CandidateResult screened;
+        double value;  // its best run's value, with `chi2` there (the confirmation's estimate first)
+        double chi2 = std::numeric_limits<double>::infinity(), confirmed_at = 0.0, confirmed_chi2 = 0.0;
+        int seeds = 0, steps = 0;
+      };
+      std::vector<Sibling> siblings;
+      for (const auto k : cheap) {
+        const std::size_t r = chosen[k];
+        const auto& c = out.candidates[r];
+        std::optional<std::pair<std::size_t, CandidateResult>> other;
+        for (const auto& v : screened) {
+          if (v.mechanism == order[r] || lib[v.mechanism].name != c.mechanism || lib[v.mechanism].discrete || lib[v.mechanism].cost_factor >= 2.0) continue;
+          CandidateResult s = screen(v);
+          if (!other || s.fit.aic < other->second.fit.aic) other = std::pair{v.mechanism, std::move(s)};
+        }
+        if (!other || other->second.delta_chi2 < 9.0 || design::screening_out_of_reach(other->second.fit.chi2, c.fit.chi2, 1.0)) continue;
+        const auto& mech = lib[other->first];
+        double x = std::clamp(other->second.parameter_estimate, mech.lo, mech.hi);
+        for (const auto& p : points[other->first]) {
+          if (std::abs(p.p - x) < 0.01 * (mech.hi - mech.lo)) x = p.p;
+        }
+        if (same_value(x, mech.nominal)) continue;
+        siblings.push_back({r, other->first, std::move(other->second), x, std::numeric_limits<double>::infinity(), 0.0, 0.0, 0, 0});
+      }
+      if (!siblings.empty()) {
+        std::vector<Request> rq;
+        for (const auto& s : siblings) rq.push_back({s.entry, s.value, o.signature_seeds + 1});
+        ensure(rq, true);
+        // Scored as the refinement scores (2c): the best of its runs with signature_seeds + 1
+        // seeds or more; and, as there, searched while not better than the one ranked — the
+        // refinement's steps, then more while its surrogate's minimum lies below that one's χ².
+        const auto best_run = [&](Sibling& s) {
+          for (const auto& p : points[s.entry]) {
+            if (static_cast<int>(p.features.size()) <= o.signature_seeds || same_value(p.p, lib[s.entry].nominal)) continue;
+            const double chi2 = chi2_at(p, own_scatter(s.entry, p.p));
+            if (chi2 < s.chi2) s.chi2 = chi2, s.value = p.p, s.seeds = static_cast<int>(p.features.size());
+          }
+        };
+        for (auto& s : siblings) {
+          const Point& pt = point_of(s.entry, s.value);
+          s.confirmed_at = s.value, s.confirmed_chi2 = chi2_at(pt, own_scatter(s.entry, pt.p));
+          best_run(s);
+        }
+        const auto standing_chi2 = [&](const Sibling& s) { return out.candidates[s.rank].confirmed_chi2.value_or(std::numeric_limits<double>::infinity()); };
+        for (int step = 0; step < o.refine_steps + o.refine_more_steps; ++step) {
+          rq.clear();
+          for (auto& s : siblings) {
+            if (s.chi2 < standing_chi2(s)) continue;
+            if (step >= o.refine_steps &&
+                !(design::misfit_minimum(surrogate_of(s.entry), nu, lib[s.entry].lo, lib[s.entry].hi).chi2 < standing_chi2(s))) {
+              continue;
+            }
+            if (const auto x = next_value_of(s.entry)) rq.push_back({s.entry, *x, o.signature_seeds + 1}), ++s.steps;
+          }
+          if (rq.empty()) break;
+          ensure(rq, true);  // a value that cannot be run scores χ² = ∞ (chi2_at)
+          for (auto& s : siblings) best_run(s);
+        }
+        for (auto& s : siblings) {
+          auto& c = out.candidates[s.rank];
+          const bool better = s.chi2 < standing_chi2(s);
+          out.notes.push_back(fmt::format(
+              "confirmation: {}'s other sub-model ({}) screens within 9 plus one s.d. of the noise of the one ranked (χ² {:.4g} against "
+              "{:.4g}); confirmed as well: χ² {:.4g} at {:.4g}{}, against {:.4g} at {:.4g}{}",
+              c.mechanism, lib[s.entry].what, s.screened.fit.chi2, c.fit.chi2, s.confirmed_chi2, s.confirmed_at,
+              s.steps > 0 ? fmt::format(" → {:.4g} at {:.4g} ({} search {})", s.chi2, s.value, s.steps, s.steps == 1 ? "step" : "steps") : std::string(),
+              standing_chi2(s), c.confirmed_value.value_or(c.nominal), better ? "; it stands for the name" : ""));
+          if (!better) continue;
+          const int rank = c.rank;
+          c = std::move(s.screened);
+          c.rank = rank;
+          c.confirmed_value = s.value;
+          c.confirmed_chi2 = s.chi2;
+          c.confirmed_seeds = s.seeds;
+          order[s.rank] = s.entry;
+        }
+      }
+    }
     const CandidateResult* best_cheap = nullptr;
     for (const auto k : cheap) {
       const auto& c = out.candidates[chosen[k]];
@@ -1674,9 +1763,25 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     if (d.significant) out.unexplained_features.push_back(d.name);
   }
   if (out.history.significant_after) out.unexplained_features.push_back("force_history");
+  // Beyond 3σ but inside the gate of the verification's seeds: the summary must not call these
+  // back inside 3σ (a LIGGGHTS recording of flume-A at 35° with side-wall friction 0.3, fitted
+  // 0.43, left the deposit at +5.9σ, which read "features still outside 3σ: none").
+  std::vector<std::string> undecided_after;
+  for (const auto& d : out.after) {
+    if (d.gates && !d.significant && std::abs(d.z) >= o.z_threshold) {
+      out.undecided_features_after.push_back(d.name);
+      undecided_after.push_back(fmt::format("{} {:+.1f}σ", d.name, d.z));
+    }
+  }
+  const std::string undecided_text =
+      undecided_after.empty() ? std::string()
+                              : fmt::format(" (beyond {:g}σ but inside the Student-t gate of the {} verification seeds, {:.2f}σ: {})", o.z_threshold,
+                                            after_features.size(),
+                                            design::student_t_threshold(o.z_threshold, static_cast<double>(after_features.size()) - 1.0),
+                                            fmt::join(undecided_after, ", "));
   out.summary = fmt::format(
       "Where: {}. {}. {}. Fit: the RMSE of the total force against the recording went from {:.3g} N to {:.3g} N with a floor of {:.3g} "
-      "N, {} of the misfit above the floor removed{}; features still outside {:g}σ: {}.",
+      "N, {} of the misfit above the floor removed{}; features still outside the band: {}{}.",
       where_text(), what,
       out.paired ? fmt::format("{}. With it, as a pair: {} ({} = {:.4g} {}, interval {:.4g}–{:.4g}, the signature's estimate)", fitted,
                                out.paired->mechanism, out.paired->parameter, out.paired->value, out.paired->unit, out.paired->lo, out.paired->hi)
@@ -1685,8 +1790,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       !out.improvement ? std::string("none")
       : history_at_floor ? fmt::format("{:.0f} % (a share of a misfit within the floor's noise)", 100.0 * *out.improvement)
                          : fmt::format("{:.0f} %", 100.0 * *out.improvement),
-      out.improvement_significant ? " (significant)" : " (not significant)", o.z_threshold,
-      out.unexplained_features.empty() ? std::string("none") : fmt::format("{}", fmt::join(out.unexplained_features, ", ")));
+      out.improvement_significant ? " (significant)" : " (not significant)",
+      out.unexplained_features.empty() ? std::string("none") : fmt::format("{}", fmt::join(out.unexplained_features, ", ")), undecided_text);
   // Rivals: other candidates whose best confirmation or refinement run came within Δχ² 9 (3σ) of
   // the best one's, or within 2 s.d. of the difference where the seeds' noise is larger: the
   // recording does not tell them from the one fitted.

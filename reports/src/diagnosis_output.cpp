@@ -133,6 +133,7 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
   }
   j["after"] = deviations_json(r.after);
   j["unexplained_features"] = r.unexplained_features;
+  j["undecided_features_after"] = r.undecided_features_after;
   j["rivals"] = r.rivals;
   j["chi2_nominal"] = json_number(r.chi2_nominal);
   j["ensemble_seeds"] = r.ensemble_seeds;

@@ -222,12 +222,35 @@ add_test(NAME cli:diagnose-weak-signature-replicated
           "-DREGEX=weak beside their probe seeds' noise where they could explain the deviation, measured with 2 seeds: [a-z_]+ at [-+0-9.e]+"
           "-DWORK=${work}" -P ${run})
 set_tests_properties(cli:diagnose-weak-signature-replicated PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
-# The rivals the summary's caution names are in the JSON as a list of mechanism names too (the
-# tiny rolling recording: side-wall friction and air drag come within the seeds' noise).
+# The concealed mechanism left out of the candidates (the tiny rolling recording with rolling
+# resistance not offered): nothing offered explains it — `unexplained`, the best of the others
+# named with the rivals the recording does not tell from it. (Until 2026-12-23 the rivals were
+# tested on the rolling diagnosis itself, where epsd2 stood for rolling resistance and side-wall
+# friction and air drag came within the seeds' noise; with the other sub-model confirmed, cdt
+# fits and none does.)
+rampart_cli_test(diagnose-concealed-left-out 0 "verdict: unexplained" PRESENT diag-no-rolling/diagnosis.json
+  ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-no-rolling
+       --mechanisms sidewall_friction,air_drag,particle_friction,basal_friction,restitution,cohesion,polydispersity
+       --threads 2 --quiet --run-cache diag-cache)
+set_tests_properties(cli:diagnose-concealed-left-out PROPERTIES DEPENDS cli:diagnose-concealed-rolling FIXTURES_REQUIRED diag_recordings)
+# The rivals the summary's caution names are in the JSON as a list of mechanism names too.
 add_test(NAME cli:diagnose-rivals-listed
-  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-no-rolling/diagnosis.json" -DRC=0
           "-DREGEX=Caution: [a-z_]+ \\(confirmed .*\"rivals\": \\[[^]]*\"[a-z_]+\"" "-DWORK=${work}" -P ${run})
-set_tests_properties(cli:diagnose-rivals-listed PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+set_tests_properties(cli:diagnose-rivals-listed PROPERTIES DEPENDS cli:diagnose-concealed-left-out)
+# A name's other sub-model, screened within the noise, is confirmed too and stands for the name
+# where it fits better (the tiny flume's concealed rolling resistance is cdt; epsd2 screens first).
+add_test(NAME cli:diagnose-sub-model-confirmed
+  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
+          "-DREGEX=rolling_resistance's other sub-model \\(constant directional torque[^)]*\\(LIGGGHTS cdt\\)\\) screens within 9 plus one s.d.[^\"]*it stands for the name"
+          "-DWORK=${work}" -P ${run})
+set_tests_properties(cli:diagnose-sub-model-confirmed PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+# Features the fit leaves beyond 3σ but inside the verification seeds' Student-t gate are named
+# (summary and undecided_features_after), not called back inside the band.
+add_test(NAME cli:diagnose-undecided-after-named
+  COMMAND ${CMAKE_COMMAND} -DFILE=diag-rolling/diagnosis.json -P ${CMAKE_CURRENT_SOURCE_DIR}/check-undecided-after.cmake
+  WORKING_DIRECTORY ${work})
+set_tests_properties(cli:diagnose-undecided-after-named PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
 # The control shares the run cache: its ensemble is the concealed case's (same scenario, seeds 1–5).
 rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)

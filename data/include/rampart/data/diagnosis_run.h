@@ -128,6 +128,9 @@ struct DiagnosisResult {
   std::optional<double> improvement; // share of the misfit above the floor removed
   bool improvement_significant = false;
   std::vector<std::string> unexplained_features;
+  // Features the fitted model leaves beyond z_threshold but inside the Student-t gate of its
+  // verification seeds (with five, 6.6σ): not outside the band, yet not back in it either.
+  std::vector<std::string> undecided_features_after;
   // Other confirmed candidates the recording does not tell from the selected one (their best
   // confirmed χ² within Δχ² 9 of the best, or within 2 s.d. of the seeds' noise); named beside
   // the verdict, which they do not change.
