@@ -19,6 +19,7 @@
 #include <rampart/data/scenario_run.h>
 #include <rampart/engine/clump.h>
 #include <rampart/engine/error.h>
+#include <rampart/engine/generation.h>
 
 namespace rampart::data {
 
@@ -428,6 +429,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
 
   design::FeatureOptions fo;
   fo.summary = summary_options(sc);
+  fo.grain_diameter_m = engine::mass_median_diameter_m(sc.size);
   Runner run{runner, o, out.interval_s, fo, out.runs, out.runs_reused, fnv1a64_hex(sc.text), std::nullopt, "ensemble"};
   if (o.run_cache) run.cache.emplace(*o.run_cache);
 
@@ -701,7 +703,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (std::size_t i = 0; i < means.size(); ++i) {
       if (i == left_out || !std::isfinite(out.before[i].z) || !std::isfinite(means[i]) || !std::isfinite(target_features[i])) continue;
       const double sd = sd_for(i, own_sd);
-      const double floor = design::resolution_floor(means[i]);
+      const double floor = std::max(design::resolution_floor(means[i]), rec_features[i].resolution);
       const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
       double sm = sd;  // the scatter of the seeds behind the mean
       if (mean_noise && i < mean_noise->feature_sd.size() && std::isfinite(mean_noise->feature_sd[i])) sm = std::max(sd, mean_noise->feature_sd[i]);

@@ -44,6 +44,32 @@ double mean_or_nan(const std::vector<double>& t, const std::vector<double>& v, d
 
 double opt(const std::optional<double>& v) { return v ? *v : nan; }
 
+// The time the flow stops at the probe: after the probe's top speed (over samples holding at least
+// min_particles grains), the first time its mean speed falls below stop_fraction of that top,
+// linearly interpolated between the samples around the crossing, or the first sample the box holds
+// fewer grains (the flow has left it). NaN when it never stops within the record. Why a feature:
+// the deposit grows upstream from the barrier as a bore, and how fast it reaches the probe tells
+// the mechanisms that hold grains back apart from those that slow the whole flow — on flume-A
+// LIGGGHTS's side-wall friction 0.5 stops the flow there 0.15 s later, its basal friction 0.6
+// 0.025 s later (Rampart's five seeds scatter it by 0.006 s).
+double probe_stop_time(const ProbeRecord& p, double stop_fraction, double min_particles) {
+  if (p.v_mps.size() != p.t_s.size() || p.n_particles.size() != p.t_s.size()) return nan;
+  std::size_t top = p.t_s.size();
+  for (std::size_t i = 0; i < p.t_s.size(); ++i) {
+    if (p.n_particles[i] >= min_particles && (top == p.t_s.size() || p.v_mps[i] > p.v_mps[top])) top = i;
+  }
+  if (top == p.t_s.size() || !(p.v_mps[top] > 0.0)) return nan;
+  const double v_stop = stop_fraction * p.v_mps[top];
+  for (std::size_t i = top + 1; i < p.t_s.size(); ++i) {
+    if (p.n_particles[i] < min_particles) return p.t_s[i];
+    if (p.v_mps[i] < v_stop) {
+      const double a = p.v_mps[i - 1], b = p.v_mps[i];
+      return p.t_s[i - 1] + (p.t_s[i] - p.t_s[i - 1]) * (a - v_stop) / (a - b);
+    }
+  }
+  return nan;
+}
+
 }  // namespace
 
 std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& o) {
@@ -77,6 +103,22 @@ std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& 
   out.push_back({"m_retained_kg", "kg", opt(s.m_retained_kg)});
   out.push_back({"v_probe_mps", "m/s", opt(s.v_probe_mps)});
   out.push_back({"h_flow_m", "m", opt(s.h_flow_m)});
+  // The probe's flow height over the late window: the deposit's thickness upstream of the barrier,
+  // which the deposit at the barrier does not give (on flume-A basal friction thins it there where
+  // air drag thickens it, while both lower the flow's speed).
+  // Their resolution: a height read off the top grain steps by a grain (d/√12, a uniform
+  // quantisation's s.d.), a time read off samples by the sampling interval (Δt/√12) — where the
+  // box is empty at the end in every seed (the tiny flume), the band has no scatter, and a
+  // recording with a deposit there lay at 10¹⁰σ without it.
+  double h_late = nan, t_stop = nan, dt_probe = 0.0;
+  if (!r.probes.empty() && !r.probes.front().t_s.empty()) {
+    const auto& p = r.probes.front();
+    h_late = mean_or_nan(p.t_s, p.h_flow_m, p.t_s.back() - o.summary.late_window_s, p.t_s.back());
+    t_stop = probe_stop_time(p, o.stop_fraction, static_cast<double>(o.summary.min_probe_particles));
+    if (p.t_s.size() >= 2) dt_probe = (p.t_s.back() - p.t_s.front()) / static_cast<double>(p.t_s.size() - 1);
+  }
+  out.push_back({"h_probe_late_m", "m", h_late, true, o.grain_diameter_m / std::sqrt(12.0)});
+  out.push_back({"t_probe_stop_s", "s", t_stop, true, dt_probe / std::sqrt(12.0)});
   return out;
 }
 
@@ -267,7 +309,7 @@ std::vector<FeatureDeviation> compare_features(const std::vector<Feature>& obs, 
       continue;
     }
     const double s2 = sd * sd * (1.0 + 1.0 / n) + (i < sensor.size() ? sensor[i] * sensor[i] : 0.0);
-    d.sigma = std::max(std::sqrt(s2), resolution_floor(d.predicted));
+    d.sigma = std::max({std::sqrt(s2), resolution_floor(d.predicted), obs[i].resolution});
     d.z = (d.observed - d.predicted) / d.sigma;
     d.gates = obs[i].gates;
     d.significant = d.gates && std::abs(d.z) >= student_t_threshold(threshold, n - 1.0);

@@ -299,13 +299,17 @@ rampart_cli_test(diagnose-bad-max-seeds 2 "--max-seeds 3: allowed: a whole numbe
 # A pair: rolling resistance and a basal friction of 1.2 (for 0.4) concealed together. Rolling
 # resistance alone leaves features outside the band, so a second mechanism is tried with it and
 # kept. (With 0.8, the rolling fit alone brought every feature into the band once the fit used
-# the surrogate and the engine's rounding changed: no pair was needed.) In this 4 cm flume of 300 grains the second is named sidewall_friction, whose signature
-# is alike (docs/validation-notes.md): the test holds the pair step's working, not its naming.
+# the surrogate and the engine's rounding changed: no pair was needed.) In this 4 cm flume of 300 grains the second was named sidewall_friction, whose signature
+# is alike (docs/validation-notes.md), and kept; since the probe's late flow height and stop time
+# are features (the recording's deposit reaches the probe, the scenario's never does: +10σ and
+# +61σ), the residual's best second is cohesion, and it is tried and not kept (χ² 3217 against
+# 2095 alone). The test holds the pair step's working — tried because one mechanism left a
+# significant residual, and decided by a run — not its naming or its outcome.
 set(tiny_rolling_basal ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-rolling-basal.toml)
 rampart_cli_test(diagnose-make-pair-recording 0 "tiny-rolling-basal: done \\(seed 77" ARGS simulate ${tiny_rolling_basal} --seed 77 --out diag-rec-pair --threads 1 --quiet)
 # Three confirmed candidates each remove at least half the best's misfit here, so each takes a
 # step of the fit's search before the ranking (the refinement).
-rampart_cli_test(diagnose-pair 0 "1 +rolling_resistance .*pair: [a-z_]+ friction = [0-9.]+ with rolling_resistance kept.*verdict: explained"
+rampart_cli_test(diagnose-pair 0 "1 +rolling_resistance .*pair: [a-z_]+ [a-z_]+ = [-+0-9.e]+ with rolling_resistance (kept|not kept \\(chi2 [0-9.e+]+ against [0-9.e+]+ alone\\)).*verdict: explained"
   PRESENT diag-pair/diagnosis.json PRESENT_REGEX "refinement: [2-9] confirmed candidates each remove at least half" ARGS diagnose ${tiny} diag-rec-pair/force.csv --probe diag-rec-pair/probe-upstream.csv --out diag-pair
   --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-pair PROPERTIES DEPENDS "cli:diagnose-make-pair-recording;cli:diagnose-concealed-rolling")

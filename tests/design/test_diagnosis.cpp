@@ -60,6 +60,66 @@ TEST_CASE("features of a record: arrival, rise, peaks, decay, late force and the
   CHECK(value(f, "z_action_late_m") == doctest::Approx(0.75 * 0.025 + 0.25 * 0.075));
   CHECK(value(f, "h_deposit_m") == doctest::Approx(0.1));
   CHECK(std::isnan(value(f, "v_probe_mps")));  // no probe
+  CHECK(std::isnan(value(f, "h_probe_late_m")));
+  CHECK(std::isnan(value(f, "t_probe_stop_s")));
+}
+
+TEST_CASE("probe features: the deposit's thickness at the probe over the late window and the time the flow stops there") {
+  auto r = synthetic();
+  design::ProbeRecord p;
+  p.name = "upstream";
+  // 10 ms samples to 2 s: grains from 0.5 s, top speed 2 m/s at 0.6 s, slowing linearly to 0 at
+  // 1.1 s, then at rest 0.05 m deep; a lone fast grain at 0.5 s is not the top (fewer than 5).
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 0.01 * i;
+    p.t_s.push_back(t);
+    p.n_particles.push_back(t < 0.5 ? 0.0 : t < 0.55 ? 1.0 : 50.0);
+    p.v_mps.push_back(t < 0.5 ? 0.0 : t < 0.55 ? 5.0 : t <= 0.6 ? 2.0 : std::max(0.0, 2.0 * (1.1 - t) / 0.5));
+    p.h_flow_m.push_back(t < 0.5 ? 0.0 : t < 1.1 ? 0.03 : 0.05);
+    p.mass_kg.push_back(0.0);
+  }
+  r.probes.push_back(p);
+  design::FeatureOptions o;
+  o.summary.late_window_s = 0.3;
+  o.grain_diameter_m = 0.005;
+  auto f = design::extract_features(r, o);
+  CHECK(value(f, "h_probe_late_m") == doctest::Approx(0.05));
+  // Read off grains and 10 ms samples: never finer than d/√12 and Δt/√12.
+  const auto resolution = [&](const char* name) {
+    for (const auto& x : f) {
+      if (x.name == name) return x.resolution;
+    }
+    return -1.0;
+  };
+  CHECK(resolution("h_probe_late_m") == doctest::Approx(0.005 / std::sqrt(12.0)));
+  CHECK(resolution("t_probe_stop_s") == doctest::Approx(0.01 / std::sqrt(12.0)));
+  CHECK(resolution("F_late_N") == 0.0);
+  // A band without scatter (the box empty at the end in every seed) weighs a deposit there at
+  // that resolution, not at 10¹⁰σ.
+  design::FeatureStats empty;
+  empty.names = {"h_probe_late_m"};
+  empty.units = {"m"};
+  empty.mean = {0.0};
+  empty.sd = {0.0};
+  empty.n = {5};
+  std::vector<design::Feature> one;
+  for (const auto& x : f) {
+    if (x.name == "h_probe_late_m") one.push_back(x);
+  }
+  const auto dev = design::compare_features(one, empty, {0.0}, 3.0);
+  REQUIRE(dev.size() == 1);
+  CHECK(dev[0].z == doctest::Approx(0.05 / (0.005 / std::sqrt(12.0))));
+  // 10 % of 2 m/s is reached at 1.1 − 0.05 = 1.05 s, between the samples at 1.05 and 1.06.
+  CHECK(value(f, "t_probe_stop_s") == doctest::Approx(1.05).epsilon(1e-6));
+  // A flow that leaves the box: the first sample with fewer than 5 grains.
+  for (std::size_t i = 0; i < p.t_s.size(); ++i) {
+    if (p.t_s[i] > 0.805) r.probes[0].n_particles[i] = 2.0;
+  }
+  f = design::extract_features(r, o);
+  CHECK(value(f, "t_probe_stop_s") == doctest::Approx(0.81));
+  // Still moving at the end: no stop.
+  for (std::size_t i = 0; i < p.t_s.size(); ++i) r.probes[0].n_particles[i] = 50.0, r.probes[0].v_mps[i] = 1.0 + 0.001 * static_cast<double>(i);
+  CHECK(std::isnan(value(design::extract_features(r, o), "t_probe_stop_s")));
 }
 
 TEST_CASE("resampling to a coarser load cell: window means on the grid from t = 0") {

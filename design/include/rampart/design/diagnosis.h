@@ -18,6 +18,7 @@ struct Feature {
   std::string name, unit;
   double value = 0.0;  // NaN when the record cannot give it (no probe, no deposit, no arrival)
   bool gates = true;   // false: compared, fitted and reported, but no verdict rests on it alone
+  double resolution = 0.0;  // the finest difference the record can tell, in its unit: its σ is never below it
 };
 
 struct FeatureOptions {
@@ -25,11 +26,14 @@ struct FeatureOptions {
   double decay_delay_s = 0.1;       // post-peak decay: 20 ms mean over (t_peak + delay, t_peak + delay + window]
   double decay_window_s = 0.2;      //   over the smoothed peak
   double second_peak_gap_s = 0.15;  // a second peak: the largest 20 ms mean from t_peak + gap to the late window
+  double stop_fraction = 0.1;       // the flow has stopped at the probe when its speed falls below this share of its top
+  double grain_diameter_m = 0.0;    // the probe's heights are read off grains: their resolution (0: unknown)
 };
 
 // arrival, rise time, 1-sample and 20 ms peaks and the peak time, post-peak decay, second peak,
 // late force, height of action of the late load (needs the cells' heights), deposit height,
-// retained mass, probe v and h_f.
+// retained mass, probe v and h_f before the impact, the probe's flow height over the late window
+// (the deposit's thickness there once at rest) and the time the flow stops at the probe.
 std::vector<Feature> extract_features(const RunRecord& record, const FeatureOptions& options = {});
 
 // The force record as means over windows of interval_s from t = 0 (a load cell of that rate),
