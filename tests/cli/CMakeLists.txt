@@ -14,6 +14,18 @@ function(rampart_cli_test name rc regex)
   set_tests_properties(cli:${name} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()
 
+# rampart_file_test(NAME FILE REGEX [DEPENDS test...]): FILE, written by an earlier test (named
+# in DEPENDS, without the cli: prefix), matches REGEX — for what a result's JSON must hold.
+function(rampart_file_test name file regex)
+  cmake_parse_arguments(T "" "" "DEPENDS" ${ARGN})
+  add_test(NAME cli:${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;${file}" -DRC=0 "-DREGEX=${regex}" "-DWORK=${work}" -P ${run})
+  if(T_DEPENDS)
+    list(TRANSFORM T_DEPENDS PREPEND "cli:")
+    set_tests_properties(cli:${name} PROPERTIES DEPENDS "${T_DEPENDS}")
+  endif()
+endfunction()
+
 set(innsbruck --rho 4850 --v 4.5 --h-flow 0.0097 --h-deposit 0.146 --width 0.325)
 
 # The main job of the README's first command.
@@ -169,23 +181,14 @@ rampart_cli_test(design-default-dry-run 0 "innsbruck-proto-40 at 1:40: 2600 sphe
 rampart_cli_test(design-lambda-auto 0 "at 1:25: .*λ = 25: the largest usual scale.*Newton" ARGS design --dry-run --lambda auto)
 rampart_cli_test(design-tiny 0 "tiny-design: 1:10 model, 500 particles, 2 seeds.*froude.*onr.*design load .* N \\(.*\\), design base moment.*rule mean_k_sigma, partial factor 1.2.*wrote design-tiny/design.json.*report written: design-tiny.pdf \\([0-9]+ pages\\).*design-tiny-force.csv"
   PRESENT design-tiny.pdf ARGS design ${tiny_design} --out design-tiny --report design-tiny.pdf --threads 2 --quiet)
-add_test(NAME cli:design-json-keys
-  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;design-tiny/design.json" -DRC=0
-          "-DREGEX=\"kind\": \"design\".*\"lambda\": 10.0.*\"Fr_model\": [0-9.]+.*\"Fr_prototype\": [0-9.]+.*\"F_peak_prototype_N\": \\{ *\"mean\": [0-9.e+]+, *\"min\": [0-9.e+]+, *\"max\": .*\"F_stat_prototype_N\": \\{.*\"M_base_prototype_Nm\": \\{.*\"F_stat_over_downslope_weight\": \\{ *\"mean\": [0-9.e+]+.*\"alpha_dem\": \\{.*\"K_dem\": \\{.*\"analytical\": \\{ *\"froude\": \\{.*\"F_peak_N\": [0-9.e+]+.*\"ratio_to_dem\": [0-9.e+-]+.*\"onr\": .*\"design_load_N\": [0-9.e+]+.*\"design_moment_Nm\": [0-9.e+]+.*\"similitude\".*\"warnings\": \\["
-          "-DWORK=${work}" -P ${run})
-set_tests_properties(cli:design-json-keys PROPERTIES DEPENDS cli:design-tiny)
+rampart_file_test(design-json-keys design-tiny/design.json
+  "\"kind\": \"design\".*\"lambda\": 10.0.*\"Fr_model\": [0-9.]+.*\"Fr_prototype\": [0-9.]+.*\"F_peak_prototype_N\": \\{ *\"mean\": [0-9.e+]+, *\"min\": [0-9.e+]+, *\"max\": .*\"F_stat_prototype_N\": \\{.*\"M_base_prototype_Nm\": \\{.*\"F_stat_over_downslope_weight\": \\{ *\"mean\": [0-9.e+]+.*\"alpha_dem\": \\{.*\"K_dem\": \\{.*\"analytical\": \\{ *\"froude\": \\{.*\"F_peak_N\": [0-9.e+]+.*\"ratio_to_dem\": [0-9.e+-]+.*\"onr\": .*\"design_load_N\": [0-9.e+]+.*\"design_moment_Nm\": [0-9.e+]+.*\"similitude\".*\"warnings\": \\[" DEPENDS design-tiny)
 # The report tells one diameter from a grading by this key, not by the description's words.
-add_test(NAME cli:design-json-size-distribution
-  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;design-tiny/design.json" -DRC=0
-          "-DREGEX=\"grain_sizes\": \"[0-9.e-]+ m\",[ \n]*\"grain_size_distribution\": \"monodisperse\""
-          "-DWORK=${work}" -P ${run})
-set_tests_properties(cli:design-json-size-distribution PROPERTIES DEPENDS cli:design-tiny)
+rampart_file_test(design-json-size-distribution design-tiny/design.json
+  "\"grain_sizes\": \"[0-9.e-]+ m\",[ \n]*\"grain_size_distribution\": \"monodisperse\"" DEPENDS design-tiny)
 # The seeds a design ran are in its record: seeds and the first of them.
-add_test(NAME cli:design-json-first-seed
-  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;design-tiny/design.json" -DRC=0
-          "-DREGEX=\"seeds\": [0-9]+,[ \n]*\"first_seed\": 1,"
-          "-DWORK=${work}" -P ${run})
-set_tests_properties(cli:design-json-first-seed PROPERTIES DEPENDS cli:design-tiny)
+rampart_file_test(design-json-first-seed design-tiny/design.json
+  "\"seeds\": [0-9]+,[ \n]*\"first_seed\": 1," DEPENDS design-tiny)
 rampart_cli_test(report-design 0 "report written: design-again.pdf \\([0-9]+ pages\\)" PRESENT design-again.pdf
   ARGS report design-tiny/design.json --out design-again.pdf)
 set_tests_properties(cli:report-design PROPERTIES DEPENDS cli:design-tiny)
@@ -210,18 +213,12 @@ rampart_cli_test(diagnose-concealed-rolling 0 "rank +mechanism.*1 +rolling_resis
   PRESENT diag-rolling/diagnosis.json PRESENT_REGEX "the seeds scatter more at the fitted value than at the scenario's"
   ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-rolling --threads 2 --quiet --run-cache diag-cache)
 # A signature whose screening reached its 1.5-step cap is probed again there (on the tiny flume: air drag).
-add_test(NAME cli:diagnose-reprobe-at-cap
-  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
-          "-DREGEX=probed again at the cap of 1.5 probe steps, which the first probe's screening reached: [a-z_]+ at [-+0-9.e]+"
-          "-DWORK=${work}" -P ${run})
-set_tests_properties(cli:diagnose-reprobe-at-cap PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+rampart_file_test(diagnose-reprobe-at-cap diag-rolling/diagnosis.json
+  "probed again at the cap of 1.5 probe steps, which the first probe's screening reached: [a-z_]+ at [-+0-9.e]+" DEPENDS diagnose-concealed-rolling)
 # A weak signature (here a friction or the grain sizes beside the tiny flume's rolling
 # resistance) is measured with a second seed before the ranking.
-add_test(NAME cli:diagnose-weak-signature-replicated
-  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
-          "-DREGEX=weak beside their probe seeds' noise where they could explain the deviation, measured with 2 seeds: [a-z_]+ at [-+0-9.e]+"
-          "-DWORK=${work}" -P ${run})
-set_tests_properties(cli:diagnose-weak-signature-replicated PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+rampart_file_test(diagnose-weak-signature-replicated diag-rolling/diagnosis.json
+  "weak beside their probe seeds' noise where they could explain the deviation, measured with 2 seeds: [a-z_]+ at [-+0-9.e]+" DEPENDS diagnose-concealed-rolling)
 # The concealed mechanism left out of the candidates (the tiny rolling recording with rolling
 # resistance not offered): nothing offered explains it — `unexplained`, the best of the others
 # named with the rivals the recording does not tell from it. (Until 2026-12-23 the rivals were
@@ -234,17 +231,12 @@ rampart_cli_test(diagnose-concealed-left-out 0 "verdict: unexplained" PRESENT di
        --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-concealed-left-out PROPERTIES DEPENDS cli:diagnose-concealed-rolling FIXTURES_REQUIRED diag_recordings)
 # The rivals the summary's caution names are in the JSON as a list of mechanism names too.
-add_test(NAME cli:diagnose-rivals-listed
-  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-no-rolling/diagnosis.json" -DRC=0
-          "-DREGEX=Caution: [a-z_]+ \\(confirmed .*\"rivals\": \\[[^]]*\"[a-z_]+\"" "-DWORK=${work}" -P ${run})
-set_tests_properties(cli:diagnose-rivals-listed PROPERTIES DEPENDS cli:diagnose-concealed-left-out)
+rampart_file_test(diagnose-rivals-listed diag-no-rolling/diagnosis.json
+  "Caution: [a-z_]+ \\(confirmed .*\"rivals\": \\[[^]]*\"[a-z_]+\"" DEPENDS diagnose-concealed-left-out)
 # A name's other sub-model, screened within the noise, is confirmed too and stands for the name
 # where it fits better (the tiny flume's concealed rolling resistance is cdt; epsd2 screens first).
-add_test(NAME cli:diagnose-sub-model-confirmed
-  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
-          "-DREGEX=rolling_resistance's other sub-model \\(constant directional torque[^)]*\\(LIGGGHTS cdt\\)\\) screens within 9 plus one s.d.[^\"]*it stands for the name"
-          "-DWORK=${work}" -P ${run})
-set_tests_properties(cli:diagnose-sub-model-confirmed PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+rampart_file_test(diagnose-sub-model-confirmed diag-rolling/diagnosis.json
+  "rolling_resistance's other sub-model \\(constant directional torque[^)]*\\(LIGGGHTS cdt\\)\\) screens within 9 plus one s.d.[^\"]*it stands for the name" DEPENDS diagnose-concealed-rolling)
 # Features the fit leaves beyond 3σ but inside the verification seeds' Student-t gate are named
 # (summary and undecided_features_after), not called back inside the band.
 add_test(NAME cli:diagnose-undecided-after-named
@@ -285,10 +277,8 @@ set(tiny_sidewall ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-sidewall.toml)
 rampart_cli_test(diagnose-make-sidewall-recording 0 "tiny-sidewall: done \\(seed 53" ARGS simulate ${tiny_sidewall} --seed 53 --out diag-rec-sidewall --threads 1 --quiet)
 rampart_cli_test(diagnose-sequential-band 0 "1 +sidewall_friction .*verdict: explained" PRESENT diag-sidewall/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-sidewall/force.csv --out diag-sidewall --quick --mechanisms sidewall_friction --threads 2 --quiet --run-cache diag-cache)
-add_test(NAME cli:diagnose-sequential-band-note
-  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-sidewall/diagnosis.json" -DRC=0
-          "-DREGEX=\"ensemble_seeds\": 10.*undecided with 5 seeds: [a-z_]+ at [-+][0-9.]+σ lies beyond 3σ but inside the Student-t gate of 6.62σ; the ensemble is extended to 10 seeds"
-          "-DWORK=${work}" -P ${run})
+rampart_file_test(diagnose-sequential-band-note diag-sidewall/diagnosis.json
+  "\"ensemble_seeds\": 10.*undecided with 5 seeds: [a-z_]+ at [-+][0-9.]+σ lies beyond 3σ but inside the Student-t gate of 6.62σ; the ensemble is extended to 10 seeds")
 rampart_cli_test(diagnose-sequential-band-off 0 "verdict: no-significant-mismatch" PRESENT diag-sidewall-5/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-sidewall/force.csv --out diag-sidewall-5 --quick --mechanisms sidewall_friction --max-seeds 5 --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-sequential-band cli:diagnose-sequential-band-off PROPERTIES
@@ -338,11 +328,8 @@ rampart_cli_test(report-diagnosis 0 "report written: diag-report.pdf \\([0-9]+ p
   ARGS report diag-rolling/diagnosis.json --out diag-report.pdf)
 set_tests_properties(cli:report-diagnosis PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
 # The fitted value's interval counts the recording's own draw: the verification runs, each fitted as the recording.
-add_test(NAME cli:diagnose-interval-recording-draw
-  COMMAND ${CMAKE_COMMAND} -DEXE=${CMAKE_COMMAND} "-DARGS=-E;cat;diag-rolling/diagnosis.json" -DRC=0
-          "-DREGEX=the recording's own draw: each of the 5 verification runs fitted as if it were the recording gives values from [0-9.]+ to [0-9.]+ \\(s.d. [0-9.e-]+\\), added"
-          "-DWORK=${work}" -P ${run})
-set_tests_properties(cli:diagnose-interval-recording-draw PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+rampart_file_test(diagnose-interval-recording-draw diag-rolling/diagnosis.json
+  "the recording's own draw: each of the 5 verification runs fitted as if it were the recording gives values from [0-9.]+ to [0-9.]+ \\(s.d. [0-9.e-]+\\), added" DEPENDS diagnose-concealed-rolling)
 # The quick diagnosis of the same recording finds the ensemble and signature runs of the full
 # one in the shared run cache: it makes no run of its own.
 rampart_cli_test(diagnose-quick 0 "0 runs \\([0-9]+ reused\\).*1 +rolling_resistance .*verdict: explained" PRESENT diag-quick/diagnosis.json
