@@ -686,9 +686,15 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // 4·(r²/v − q)·q + 2q² (the window's noise taken as one offset, as the bootstrap below does:
   // the larger bound). The fit's interval uses it (design::misfit_minimum).
   // `own_sd` (per compared feature, NaN where unknown; may be empty): the evaluated value's own
-  // seed scatter, used for the scatter-free features.
+  // seed scatter (own_scatter), where larger than the ensemble's.
+  // A feature's term then carries ln(v / v_ensemble) too: −2 ln of the normal likelihood is
+  // Σ r²/v + ln v, and with a variance that grows with the value a χ² alone would fall wherever
+  // the runs scatter more — a mechanism that makes the flow more chaotic would explain any
+  // deviation by widening its own band. Measured from the ensemble's variance, the term is 0 where
+  // the scatter is the ensemble's, so those χ² are as before. The scatter-free features carry no
+  // such term: their ensemble variance is the reading floor, and the ratio would measure the floor.
   const auto sd_for = [&](std::size_t i, const std::vector<double>& own_sd) {
-    const bool own = scatter_free[i] && i < own_sd.size() && std::isfinite(own_sd[i]);
+    const bool own = i < own_sd.size() && std::isfinite(own_sd[i]);
     return own ? std::max(sd_f[i], own_sd[i]) : sd_f[i];
   };
   const auto chi2_against = [&](const std::vector<double>& target_features, const std::vector<double>& target_N,
@@ -708,6 +714,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       double sm = sd;  // the scatter of the seeds behind the mean
       if (mean_noise && i < mean_noise->feature_sd.size() && std::isfinite(mean_noise->feature_sd[i])) sm = std::max(sd, mean_noise->feature_sd[i]);
       add((target_features[i] - means[i]) * (target_features[i] - means[i]) / v, sm * sm / k / v);
+      if (!scatter_free[i] && sd > sd_f[i]) s += std::log(v / std::max(sd_f[i] * sd_f[i] * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor));
     }
     if (left_out != means.size()) {
       std::vector<double> r2(windows, 0.0), b2(windows, 0.0), m2(windows, 0.0);
@@ -811,8 +818,13 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                  none_left_out, &var, &noise);
     return std::sqrt(var);
   };
-  // A scatter-free feature's scatter at value x of mechanism m (design::scatter_grown_from, over
-  // the mechanism's values run); the other features NaN: they keep the ensemble's.
+  // Each feature's scatter at value x of mechanism m (design::scatter_grown_from, over the
+  // mechanism's values run with two seeds or more, grown from the ensemble's; from none for the
+  // scatter-free features); NaN where no such value was run: the ensemble's stands.
+  // Why every feature (since 2026-12-24; the scatter-free ones only before): on LIGGGHTS's
+  // side-wall friction 0.5 the fit's two-seed values scored χ² 54, 73, 25 and 57 at 0.54, 0.61,
+  // 0.65 and 0.68 — the deposit at the probe and its stop time, weighed at the ensemble's scatter,
+  // scatter 2.5–3.2 times as much there, and the fit took the luckiest pair of seeds (0.655).
   const auto own_scatter = [&](std::size_t m, double x) {
     std::vector<std::vector<design::ScatterSample>> samples(out.before.size());
     for (const auto& p : points[m]) {
@@ -822,7 +834,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
     std::vector<double> sd(out.before.size(), nan);
     for (std::size_t i = 0; i < sd.size(); ++i) {
-      if (scatter_free[i]) sd[i] = design::scatter_grown_from(samples[i], lib[m].nominal, x);
+      sd[i] = design::scatter_grown_from(samples[i], lib[m].nominal, x, scatter_free[i] ? 0.0 : sd_f[i]);
     }
     return sd;
   };

@@ -152,15 +152,17 @@ ForceRecord resample_force(const ForceRecord& f, double interval_s) {
 
 double resolution_floor(double value) { return 1e-4 * std::abs(value) + 1e-12; }
 
-double scatter_grown_from(const std::vector<ScatterSample>& samples, double nominal, double x) {
+double scatter_grown_from(const std::vector<ScatterSample>& samples, double nominal, double x, double base_sd) {
   double num = 0.0, den = 0.0;
   for (const auto& s : samples) {
     const double dx = s.value - nominal;
     if (s.seeds < 2 || dx == 0.0 || !std::isfinite(s.sd)) continue;
     const double dof = static_cast<double>(s.seeds - 1);
-    num += dof * s.sd * s.sd, den += dof * dx * dx;
+    num += dof * (s.sd * s.sd - base_sd * base_sd), den += dof * dx * dx;
   }
-  return den > 0.0 ? std::sqrt(num / den) * std::abs(x - nominal) : std::numeric_limits<double>::quiet_NaN();
+  if (!(den > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  const double grown = std::max(0.0, num) / den * (x - nominal) * (x - nominal);
+  return std::sqrt(base_sd * base_sd + grown);
 }
 
 double sensor_noise_sd(const ForceRecord& rec, double t_before_s) {

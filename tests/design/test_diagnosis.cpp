@@ -491,6 +491,19 @@ TEST_CASE("a feature without scatter at the scenario's value: its scatter grows 
   CHECK(std::isnan(design::scatter_grown_from({}, 0.0, 0.5)));
 }
 
+TEST_CASE("a feature's scatter grows from the ensemble's with the departure, the excess pooled before it is clipped") {
+  // s₀ = 0.1; 0.2 and 0.4 scatter by √(0.02) and √(0.05) over three seeds each: excess 0.01 and
+  // 0.04, b² = (2·0.01 + 2·0.04)/(2·0.04 + 2·0.16) = 0.25, so at 0.3 s.d.² = 0.01 + 0.25·0.09.
+  const std::vector<design::ScatterSample> runs = {{0.2, std::sqrt(0.02), 3}, {0.4, std::sqrt(0.05), 3}};
+  CHECK(design::scatter_grown_from(runs, 0.0, 0.3, 0.1) == doctest::Approx(std::sqrt(0.0325)));
+  CHECK(design::scatter_grown_from(runs, 0.0, 0.0, 0.1) == doctest::Approx(0.1));
+  // A value whose seeds scatter less than s₀ offsets one that scatters more: (4·(0.0025 − 0.01) +
+  // 2·(0.02 − 0.01)) < 0, so no growth — s₀ itself, not NaN and not below it.
+  CHECK(design::scatter_grown_from({{0.2, 0.05, 5}, {0.4, std::sqrt(0.02), 3}}, 0.0, 0.5, 0.1) == doctest::Approx(0.1));
+  // One value alone that scatters less: still s₀.
+  CHECK(design::scatter_grown_from({{0.2, 0.05, 5}}, 0.0, 0.5, 0.1) == doctest::Approx(0.1));
+}
+
 TEST_CASE("a signature is extrapolated 1.5 probe steps, and probed again where its screening reached that cap") {
   // Particle friction on flume-A: 0.4 in the scenario, probed at 0.6, bounds 0–1.5.
   CHECK(design::signature_amplitude_cap(0.4, 0.6, 0.0, 1.5) == doctest::Approx(1.5));

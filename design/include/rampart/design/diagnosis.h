@@ -76,15 +76,19 @@ double student_t_threshold(double z_normal, double dof);
 // the mass retained) is still only as exact as the recording prints it.
 double resolution_floor(double value);
 
-// The seed scatter at value x of a feature that has none at the scenario's own value x₀ (the
-// retained mass when no grain leaves the flume), where a mechanism makes it scatter: s.d. =
-// b·|x − x₀|, with b² = Σ(n−1)s² / Σ(n−1)(x−x₀)² pooled over the values run with n ≥ 2 seeds
-// (random sizes scatter a mass in proportion to their spread). NaN when no such value was run.
+// The seed scatter at value x of mechanism m, from the scatter s₀ at the scenario's own value x₀
+// (the ensemble's; 0 for a feature without any, as the retained mass when no grain leaves the
+// flume): s.d.² = s₀² + b²·(x − x₀)², with b² = max(0, Σ(n−1)(s² − s₀²)) / Σ(n−1)(x − x₀)² pooled
+// over the values run with n ≥ 2 seeds — random sizes scatter a mass in proportion to their
+// spread, and side-wall friction 0.65 on flume-A scattered the deposit at the probe 3.2 times, the
+// time the flow stops there 2.5 times the ensemble's. The excess is pooled before it is clipped,
+// so values whose two seeds happen to scatter less than s₀ count against those that scatter more.
+// NaN when no such value was run.
 struct ScatterSample {
   double value = 0.0, sd = 0.0;
   int seeds = 0;
 };
-double scatter_grown_from(const std::vector<ScatterSample>& samples, double nominal, double x);
+double scatter_grown_from(const std::vector<ScatterSample>& samples, double nominal, double x, double base_sd = 0.0);
 
 std::vector<FeatureDeviation> compare_features(const std::vector<Feature>& observed, const FeatureStats& ensemble,
                                                const std::vector<double>& sensor_sigma, double z_threshold = 3.0);
