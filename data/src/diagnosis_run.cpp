@@ -710,11 +710,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (i == left_out || !std::isfinite(out.before[i].z) || !std::isfinite(means[i]) || !std::isfinite(target_features[i])) continue;
       const double sd = sd_for(i, own_sd);
       const double floor = std::max(design::resolution_floor(means[i]), rec_features[i].resolution);
-      const double v = std::max(sd * sd * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor);
+      const auto variance_at = [&](double s_i) { return std::max(s_i * s_i * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor); };
+      const double v = variance_at(sd);
       double sm = sd;  // the scatter of the seeds behind the mean
       if (mean_noise && i < mean_noise->feature_sd.size() && std::isfinite(mean_noise->feature_sd[i])) sm = std::max(sd, mean_noise->feature_sd[i]);
       add((target_features[i] - means[i]) * (target_features[i] - means[i]) / v, sm * sm / k / v);
-      if (!scatter_free[i] && sd > sd_f[i]) s += std::log(v / std::max(sd_f[i] * sd_f[i] * (1.0 + 1.0 / k) + sens[i] * sens[i], floor * floor));
+      if (!scatter_free[i] && sd > sd_f[i]) s += std::log(v / variance_at(sd_f[i]));
     }
     if (left_out != means.size()) {
       std::vector<double> r2(windows, 0.0), b2(windows, 0.0), m2(windows, 0.0);
@@ -1609,7 +1610,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // smaller scatter is too sharp, its interval too narrow. With three or more verification seeds
   // at the fitted value, each feature's and each instant's scatter is the larger of the two; the
   // Δχ² interval is taken again with it, and the terms above are added to it as before. Only here:
-  // the other steps keep the ensemble's scatter.
+  // the other steps keep the ensemble's scatter, grown with the value (own_scatter).
   if (!best.discrete && after_features.size() >= 3 && pts.size() >= 2) {
     auto sd_wider = seed_scatter(after_features);  // three seeds or more here
     std::vector<std::string> larger;

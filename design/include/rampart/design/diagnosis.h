@@ -76,7 +76,7 @@ double student_t_threshold(double z_normal, double dof);
 // the mass retained) is still only as exact as the recording prints it.
 double resolution_floor(double value);
 
-// The seed scatter at value x of mechanism m, from the scatter s₀ at the scenario's own value x₀
+// The seed scatter at value x of a mechanism's parameter, from the scatter s₀ at the scenario's own value x₀
 // (the ensemble's; 0 for a feature without any, as the retained mass when no grain leaves the
 // flume): s.d.² = s₀² + b²·(x − x₀)², with b² = max(0, Σ(n−1)(s² − s₀²)) / Σ(n−1)(x − x₀)² pooled
 // over the values run with n ≥ 2 seeds — random sizes scatter a mass in proportion to their
