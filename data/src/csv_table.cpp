@@ -22,6 +22,9 @@ std::string_view trim(std::string_view s) {
 CsvTable CsvTable::parse(std::string_view text, std::string source) {
   CsvTable t;
   t.source_ = std::move(source);
+  // A spreadsheet's UTF-8 export starts with a byte-order mark, which would stick to the first
+  // column's name.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   std::size_t line_no = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {
@@ -42,6 +45,12 @@ CsvTable CsvTable::parse(std::string_view text, std::string source) {
       start = comma + 1;
     }
     if (t.header_.empty()) {
+      // A spreadsheet export with another separator reads as one column named after the whole
+      // header; every table Rampart reads has at least two columns.
+      if (fields.size() == 1 && (fields.front().find(';') != std::string::npos || fields.front().find('\t') != std::string::npos)) {
+        throw InputError(fmt::format("{}:{}: header '{}' is one column; allowed: fields separated by commas, not ';' or tabs",
+                                     t.source_, line_no, fields.front()));
+      }
       for (std::size_t c = 0; c < fields.size(); ++c) {
         if (fields[c].empty()) {
           throw InputError(fmt::format("{}:{}:{}: empty column name in the header", t.source_, line_no, columns[c]));
@@ -77,12 +86,7 @@ std::optional<std::size_t> CsvTable::find_column(std::string_view name) const {
 
 std::size_t CsvTable::column(std::string_view name) const {
   if (auto c = find_column(name)) return *c;
-  // A spreadsheet export with another separator reads as one column named after the whole header.
-  const bool other_separator =
-      header_.size() == 1 && (header_.front().find(';') != std::string::npos || header_.front().find('\t') != std::string::npos);
-  throw InputError(fmt::format("{}:{}: missing column '{}'; the header has: {}{}", source_, header_line_, name,
-                               fmt::join(header_, ","),
-                               other_separator ? " (one column: fields must be separated by commas, not ';' or tabs)" : ""));
+  throw InputError(fmt::format("{}:{}: missing column '{}'; the header has: {}", source_, header_line_, name, fmt::join(header_, ",")));
 }
 
 std::string CsvTable::where(std::size_t row, std::size_t col) const {

@@ -180,27 +180,25 @@ Recording read_recording(const RecordingFiles& files, int expected_cells, double
     }
     if (!j.is_object()) throw InputError(fmt::format("{}: must be a JSON object", files.observed_json->string()));
     for (auto it = j.begin(); it != j.end(); ++it) {
-      if (!it.value().is_number() || !std::isfinite(it.value().get<double>())) {
-        throw InputError(fmt::format("{}: {} {}: must be a finite number", files.observed_json->string(), it.key(), it.value().dump()));
-      }
-      const double v = it.value().get<double>();
-      const bool sd_key = it.key() == "deposit_height_sd_m" || it.key() == "retained_mass_sd_kg";
-      if (sd_key && v < 0.0) {
-        throw InputError(fmt::format("{}: {} {}: must be >= 0 (a measurement s.d.)", files.observed_json->string(), it.key(), v));
-      }
-      if (it.key() == "deposit_height_m") {
-        rec.record.h_deposit_m = v;
-      } else if (it.key() == "retained_mass_kg") {
-        rec.record.m_retained_kg = v;
-      } else if (it.key() == "deposit_height_sd_m") {
-        rec.h_deposit_sd_m = v;
-      } else if (it.key() == "retained_mass_sd_kg") {
-        rec.m_retained_sd_kg = v;
-      } else {
+      // The key is named before its value is judged.
+      const std::string& key = it.key();
+      if (key != "deposit_height_m" && key != "retained_mass_kg" && key != "deposit_height_sd_m" && key != "retained_mass_sd_kg") {
         throw InputError(fmt::format("{}: {}: unknown key; allowed: deposit_height_m, retained_mass_kg, deposit_height_sd_m, "
                                      "retained_mass_sd_kg",
-                                     files.observed_json->string(), it.key()));
+                                     files.observed_json->string(), key));
       }
+      if (!it.value().is_number() || !std::isfinite(it.value().get<double>())) {
+        throw InputError(fmt::format("{}: {} {}: must be a finite number", files.observed_json->string(), key, it.value().dump()));
+      }
+      const double v = it.value().get<double>();
+      if (v < 0.0) {
+        throw InputError(fmt::format("{}: {} {}: must be >= 0 ({})", files.observed_json->string(), key, v,
+                                     key.find("_sd_") != std::string::npos ? "a measurement s.d." : "a height or a mass"));
+      }
+      if (key == "deposit_height_m") rec.record.h_deposit_m = v;
+      if (key == "retained_mass_kg") rec.record.m_retained_kg = v;
+      if (key == "deposit_height_sd_m") rec.h_deposit_sd_m = v;
+      if (key == "retained_mass_sd_kg") rec.m_retained_sd_kg = v;
     }
   }
   return rec;

@@ -3,12 +3,15 @@ set(run ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${work})
 
-# rampart_cli_test(NAME RC REGEX [ABSENT file] [PRESENT file [PRESENT_REGEX regex]] ARGS ...)
+# rampart_cli_test(NAME RC REGEX [ABSENT file] [PRESENT file [PRESENT_REGEX regex]] [FRESH folder] ARGS ...)
+# FRESH: a folder (a run cache) removed before the run, for a test that asserts what a cold run
+# does — a second ctest in the same build would otherwise find the first one's runs.
 function(rampart_cli_test name rc regex)
-  cmake_parse_arguments(T "" "ABSENT;PRESENT;PRESENT_REGEX" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "ABSENT;PRESENT;PRESENT_REGEX;FRESH" "ARGS" ${ARGN})
   add_test(NAME cli:${name}
     COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:rampart>" "-DARGS=${T_ARGS}" "-DRC=${rc}" "-DREGEX=${regex}"
-            "-DABSENT=${T_ABSENT}" "-DPRESENT=${T_PRESENT}" "-DPRESENT_REGEX=${T_PRESENT_REGEX}" "-DWORK=${work}" -P ${run})
+            "-DABSENT=${T_ABSENT}" "-DPRESENT=${T_PRESENT}" "-DPRESENT_REGEX=${T_PRESENT_REGEX}" "-DFRESH=${T_FRESH}"
+            "-DWORK=${work}" -P ${run})
   # ctest runs two tests on two cores and the diagnoses use two threads: OpenMP workers that
   # spin while they wait would take the core of the test beside them.
   set_tests_properties(cli:${name} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
@@ -256,7 +259,7 @@ rampart_cli_test(diagnose-soft-make-recording 0 "tiny-soft-rolling: done \\(seed
 set_tests_properties(cli:diagnose-soft-make-recording PROPERTIES FIXTURES_SETUP diag_soft_recording)
 rampart_cli_test(diagnose-soft-probe-left-out 0
   "rank +mechanism.*1 +rolling_resistance .*warning: polydispersity at 0.5 left out .*a run there could not be made: diagnosis run polydispersity .*DEM run unstable.*wrote diag-soft/diagnosis.json"
-  PRESENT diag-soft/diagnosis.json PRESENT_REGEX "went unstable at a time step of [0-9.e-]+ s and was run again at"
+  PRESENT diag-soft/diagnosis.json PRESENT_REGEX "went unstable at a time step of [0-9.e-]+ s and was run again at" FRESH diag-soft-cache
   ARGS diagnose ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-soft.toml diag-rec-soft/force.csv --out diag-soft --threads 2 --quiet
        --run-cache diag-soft-cache)
 # Again with the same cache: every run is reused, the failed probe too (not run again), and the
@@ -359,5 +362,17 @@ rampart_cli_test(diagnose-observed-sd 0 "h_deposit_m +0.02 +0.04[0-9]+ +-0.0"
 set_tests_properties(cli:diagnose-observed-sd PROPERTIES FIXTURES_REQUIRED diag_recordings DEPENDS cli:diagnose-concealed-rolling)
 rampart_cli_test(diagnose-observed-negative-sd 2 "observed-negative-sd.json: retained_mass_sd_kg -0.01: must be >= 0 \\(a measurement s.d.\\)"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --observed ${PROJECT_SOURCE_DIR}/tests/cli/observed-negative-sd.json)
+rampart_cli_test(diagnose-observed-negative-height 2 "observed-negative-height.json: deposit_height_m -0.1: must be >= 0 \\(a height or a mass\\)"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --observed ${PROJECT_SOURCE_DIR}/tests/cli/observed-negative-height.json)
+# An unknown key is named as such whatever its value (it was judged by its value first).
+rampart_cli_test(diagnose-observed-bad-key-text 2 "observed-bad-key-text.json: h_deposit_m: unknown key; allowed: deposit_height_m"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --observed ${PROJECT_SOURCE_DIR}/tests/cli/observed-bad-key-text.json)
+# A spreadsheet's exports: semicolons are named as the separator (not taken for a time column in
+# another unit); a byte-order mark and CRLF line ends are read through, so the error found is the
+# file's real one, the NaN on line 3.
+rampart_cli_test(diagnose-semicolon-recording 2 "recording-semicolon.csv:1: header 't_s;F_total_N;F_cell1_N;F_cell2_N' is one column; allowed: fields separated by commas"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-semicolon.csv)
+rampart_cli_test(diagnose-bom-crlf-recording 2 "recording-bom-crlf.csv:3:7: column 'F_total_N' has 'nan'"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-bom-crlf.csv)
 rampart_cli_test(diagnose-probe-missing-column 2 "probe-no-h.csv.*v_mean_mps"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv --probe ${PROJECT_SOURCE_DIR}/tests/cli/probe-no-h.csv)

@@ -1,6 +1,9 @@
 # Runs EXE with ARGS in WORK; checks the exit code RC, that stdout+stderr match REGEX, that
 # ABSENT does not exist afterwards (no half-written output) and PRESENT does; with PRESENT_REGEX,
-# that PRESENT's text matches it too.
+# that PRESENT's text matches it too. FRESH, a folder under WORK, is removed first.
+if(FRESH)
+  file(REMOVE_RECURSE "${WORK}/${FRESH}")
+endif()
 if(ABSENT)
   file(REMOVE "${WORK}/${ABSENT}")
 endif()

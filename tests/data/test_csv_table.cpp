@@ -35,8 +35,16 @@ TEST_CASE("CSV errors name file, line and column, the value and what is allowed"
   CHECK(message_of([] { CsvTable::parse("", "empty.csv"); }).find("empty.csv: no header") != std::string::npos);
   CHECK(message_of([&] { t.column("v_mps"); }).find("missing column 'v_mps'") != std::string::npos);
   CHECK(message_of([] { CsvTable::parse("a,,b\n", "h.csv"); }).find("h.csv:1:3") != std::string::npos);
-  // A semicolon export: the message says why no column matched.
-  const auto semi = CsvTable::parse("t_s;F_total_N\n0.001;1\n", "semi.csv");
-  CHECK(message_of([&] { semi.column("t_s"); }).find("separated by commas") != std::string::npos);
+  // A semicolon or tab export: the header is read as one column, and the message says why.
+  CHECK(message_of([] { CsvTable::parse("t_s;F_total_N\n0.001;1\n", "semi.csv"); }).find("semi.csv:1: header 't_s;F_total_N' is one column; allowed: fields separated by commas") !=
+        std::string::npos);
+  CHECK(message_of([] { CsvTable::parse("t_s\tF_total_N\n0.001\t1\n", "tab.csv"); }).find("tab.csv:1: header") != std::string::npos);
   CHECK(message_of([&] { t.column("v_mps"); }).find("separated by commas") == std::string::npos);
+}
+
+TEST_CASE("CSV: a spreadsheet's byte-order mark and CRLF line ends are read as plain text") {
+  const auto t = CsvTable::parse("\xEF\xBB\xBFt_s,F_total_N\r\n0.001,1.5\r\n0.002,2\r\n", "excel.csv");
+  CHECK(t.column("t_s") == 0);
+  CHECK(t.rows() == 2);
+  CHECK(t.number(1, 1) == 2.0);
 }
