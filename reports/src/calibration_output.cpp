@@ -1,5 +1,7 @@
 #include <rampart/reports/calibration_output.h>
 
+#include <cmath>
+
 #include <fmt/format.h>
 #include <rampart/reports/hand_check_output.h>
 #include <rampart/reports/text_table.h>
@@ -19,6 +21,9 @@ json regression_json(const design::OriginRegression& r) {
           {"bootstrap_samples", r.bootstrap_samples},
           {"bootstrap_seed", r.seed}};
 }
+
+// A percentage to two decimals: a perfect fit's rounding (1.4e-14 %) reads 0.00.
+std::string percent(double pct) { return std::isfinite(pct) ? fmt::format("{:.2f}", pct) : num(pct); }
 }  // namespace
 
 json calibration_json(const CalibrationOutcome& c, const std::string& command) {
@@ -48,14 +53,14 @@ std::string calibration_text(const CalibrationOutcome& c) {
   if (c.froude_x) {
     const auto& r = *c.froude_x;
     t.row({"X in alpha = X/Fr", std::to_string(r.n), num(r.slope), num(r.ci_low), num(r.ci_high), num(r.r_squared),
-           num(r.median_abs_pct_dev)});
+           percent(r.median_abs_pct_dev)});
   }
   if (c.k_onr) {
     const auto& r = *c.k_onr;
     t.row({"K (onr)", std::to_string(r.n), num(r.slope), num(r.ci_low), num(r.ci_high), num(r.r_squared),
-           num(r.median_abs_pct_dev)});
+           percent(r.median_abs_pct_dev)});
     t.row({"K (earth-pressure)", std::to_string(r.n), num(2 * r.slope), num(2 * r.ci_low), num(2 * r.ci_high),
-           num(r.r_squared), num(r.median_abs_pct_dev)});
+           num(r.r_squared), percent(r.median_abs_pct_dev)});
   }
   out += t.str();
   out += "\nInterval: 2.5-97.5 % quantiles of a seeded pairs bootstrap; R2 about the mean of the measured forces.\n";
