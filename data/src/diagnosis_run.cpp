@@ -240,7 +240,8 @@ struct RunJob {
   // unstable is run again at the engine's suggested time step (run_scenario_rerunning_unstable).
   bool retry_unstable = false;
   // A candidate run that stays unstable (in the screening, confirmation, refinement, ties or fit;
-  // ensure's may_fail) leaves its value out instead of ending the diagnosis: a re-probe of
+  // ensure's may_fail) leaves its value out instead of ending the diagnosis (in the verification
+  // the value keeps the seeds that ran; a pair is not tried), with a warning: a re-probe of
   // polydispersity at w = 0.71 on flume-A (grains 0.29–1.71 d̄ of soft Hertz spheres,
   // E = 5 MPa) reached an overlap of 0.4 of the small grains' radius in the impact at 1.3e-5 s
   // and again at a quarter of that step — the model's softness, not the time step — and had ended
@@ -800,7 +801,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     double value;
     int seeds;
   };
-  const auto ensure = [&](const std::vector<Request>& requests, bool may_fail = false) {
+  // keep_seeds_that_ran (the verification): a seed that could not be run is named, and the value
+  // keeps the seeds that ran instead of being left out.
+  const auto ensure = [&](const std::vector<Request>& requests, bool may_fail = false, bool keep_seeds_that_ran = false) {
     std::vector<RunJob> batch;
     std::vector<std::pair<std::size_t, std::size_t>> where;  // (mechanism, point) of each job
     for (const auto& q : requests) {
@@ -826,6 +829,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (std::size_t j = 0; j < batch.size(); ++j) {
       auto& pt = points[where[j].first][where[j].second];
       if (!r.failed[j].empty()) {
+        if (keep_seeds_that_ran) {
+          out.warnings.push_back(fmt::format("{} at {:.4g}: a verification run could not be made, and the fitted model is verified on the "
+                                             "seeds that ran: {}", lib[where[j].first].name, pt.p, r.failed[j]));
+          continue;
+        }
         if (pt.failed.empty()) {
           out.warnings.push_back(fmt::format("{} at {:.4g} left out (of the screening, and as a value to confirm or refine): a run there "
                                              "could not be made: {}", lib[where[j].first].name, pt.p, r.failed[j]));
@@ -1606,7 +1614,10 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // 4. Verify: the fitted model with the ensemble's seeds, reusing the runs already at that value.
   if (o.verify_seeds > 0) {
     run.phase = "verify";
-    ensure({{best_index, sel.value, o.verify_seeds}});
+    // A candidate's run that stays unstable here ends no diagnosis: on a LIGGGHTS control recording
+    // whose clock started 0.3 s early, polydispersity was fitted at w = 0.6 and the fifth
+    // verification seed reached the overlap limit in the impact, twice, after four had run.
+    ensure({{best_index, sel.value, o.verify_seeds}}, true, true);
   }
   std::vector<std::vector<design::Feature>> after_features;
   std::vector<std::vector<double>> after_totals;
@@ -1700,9 +1711,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   if (o.quick || after_totals.empty()) {
     // Quick: the ranking and the estimate come from the signatures alone — a probe run that
     // happens to sit at the estimate is one seed, not a verification.
-    out.verdict = "explained";
-    out.warnings.push_back("quick: the fitted model was not re-run, so the improvement is not shown; run without --quick to verify");
-    out.summary = fmt::format("Where: {}. {}. {}, from the signatures and probe runs only (quick).", where_text(), what, fitted);
+    // Unverified for want of runs is not shown to explain anything; quick is unverified by choice.
+    out.verdict = o.quick ? "explained" : "unexplained";
+    out.warnings.push_back(o.quick ? "quick: the fitted model was not re-run, so the improvement is not shown; run without --quick to verify"
+                                   : "the fitted model could not be run at its value (the warnings above), so the improvement is not shown");
+    out.summary = fmt::format("Where: {}. {}. {}, from the signatures and probe runs only{}.", where_text(), what, fitted,
+                              o.quick ? " (quick)" : " (not verified: no run at the fitted value could be made)");
     // The screening's χ² is a prediction from one probe seed: the candidates it cannot rule out
     // even 3 s.d. down are named (the full diagnosis runs those within one s.d.), for a quick
     // answer is most often wrong among them (docs/diagnosis.md: on a LIGGGHTS cohesion recording the quick
@@ -1780,9 +1794,14 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         pj.push_back({std::move(s), o.first_seed + static_cast<std::uint64_t>(k),
                       fmt::format("{} [{}] {} = {:.17g} + {} [{}] {} = {:.17g}", best.name, best.what, best.parameter, sel.value, m2.name,
                                   m2.what, m2.parameter, v2),
-                      std::max(best.cost_factor, m2.cost_factor), true});
+                      std::max(best.cost_factor, m2.cost_factor), true, true});
       }
       const RunSet pr = run.run(pj);
+      if (const auto f = std::find_if(pr.failed.begin(), pr.failed.end(), [](const std::string& why) { return !why.empty(); });
+          f != pr.failed.end()) {
+        out.warnings.push_back(fmt::format("the pair {} + {} = {:.4g} was not tried: a run could not be made: {}", best.name, m2.name, v2, *f));
+        continue;
+      }
       DiagnosisResult::PairTrial trial;
       trial.mechanism = m2.name, trial.parameter = m2.parameter, trial.value = v2;
       trial.chi2_pair = chi2_at(Point{v2, pr.features, pr.totals}, seed_scatter(pr.features));

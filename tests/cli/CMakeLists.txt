@@ -215,6 +215,17 @@ set_tests_properties(cli:diagnose-make-recording cli:diagnose-make-control PROPE
 rampart_cli_test(diagnose-concealed-rolling 0 "rank +mechanism.*1 +rolling_resistance +rolling_friction = .*verdict: explained.*wrote diag-rolling/diagnosis.json"
   PRESENT diag-rolling/diagnosis.json PRESENT_REGEX "the seeds scatter more at the fitted value than at the scenario's"
   ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-rolling --threads 2 --quiet --run-cache diag-cache)
+# A verification run that cannot be made (its cached run turned into an unstable one) ends no
+# diagnosis: the fit is verified on the seeds that ran, with a warning naming the run.
+add_test(NAME cli:diagnose-verify-failure-injected
+  COMMAND ${CMAKE_COMMAND} -DWORK=${work} -DFROM=diag-cache -DTO=diag-cache-verify-failure -DRESULT=diag-rolling/diagnosis.json
+          -DMECHANISM=rolling_resistance -DPARAMETER=rolling_friction -DSEED=5 -P ${CMAKE_CURRENT_SOURCE_DIR}/inject-failure.cmake)
+set_tests_properties(cli:diagnose-verify-failure-injected PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+rampart_cli_test(diagnose-verify-failure 0
+  "verdict: explained.*warning: rolling_resistance at [0-9.]+: a verification run could not be made, and the fitted model is verified on the seeds that ran: .*seed 5.: DEM run unstable .injected by the test.*wrote diag-verify-failure/diagnosis.json"
+  PRESENT diag-verify-failure/diagnosis.json
+  ARGS diagnose ${tiny} diag-rec-rolling/force.csv --out diag-verify-failure --threads 2 --quiet --run-cache diag-cache-verify-failure)
+set_tests_properties(cli:diagnose-verify-failure PROPERTIES DEPENDS cli:diagnose-verify-failure-injected FIXTURES_REQUIRED diag_recordings)
 # A signature whose screening reached its 1.5-step cap is probed again there (on the tiny flume: air drag).
 rampart_file_test(diagnose-reprobe-at-cap diag-rolling/diagnosis.json
   "probed again at the cap of 1.5 probe steps, which the first probe's screening reached: [a-z_]+ at [-+0-9.e]+" DEPENDS diagnose-concealed-rolling)
