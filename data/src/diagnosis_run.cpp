@@ -663,6 +663,38 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     return finish();
   }
 
+  // Timing alone (design::timing_only_mismatch): the record is the runs' load, later or earlier.
+  // No mechanism is tried — each changes the load's shape as well.
+  {
+    const double aligned_z = design::history_deviation_z(out.rmse_before_aligned_N, out.rmse_floor_N, out.history.seed_score_sd_N);
+    if (design::timing_only_mismatch(out.history.significant, aligned_z, out.history.gate, out.time_shift_s, out.before)) {
+      out.verdict = "unexplained";
+      for (const auto* d : significant) out.unexplained_features.push_back(d->name);
+      std::vector<std::string> moved;
+      for (const auto* d : significant) moved.push_back(fmt::format("{} {:+.1f}σ", d->name, d->z));
+      const double shift = out.time_shift_s;
+      out.warnings.push_back(fmt::format("the recording matches the runs {:.3g} s {} (aligned RMSE {:.3g} N against a floor of {:.3g} N): "
+                                         "a timing offset, not a mechanism; {}",
+                                         std::abs(shift), shift > 0 ? "later" : "earlier", out.rmse_before_aligned_N, out.rmse_floor_N,
+                                         shift > 0 ? fmt::format("if its clock started before the gate opened, give --gate-time {:.3g}", shift)
+                                                   : std::string("its clock may have started after the gate opened")));
+      out.summary = fmt::format(
+          "Where: {}. The mismatch is one of timing alone: shifted by {:+.3g} s the recording's force history lies at the floor "
+          "(RMSE {:.3g} N against {:.3g} N; {:.3g} N as recorded), and only instants counted from the gate's opening deviate ({}); "
+          "every amount — peak, late load, deposit, probe speed and depth — is inside the band. A mechanism the scenario left out "
+          "would change the load's shape as well, so none was tried. {}",
+          where_text(), shift, out.rmse_before_aligned_N, out.rmse_floor_N, out.rmse_before_N, fmt::join(moved, ", "),
+          shift > 0 ? fmt::format("If the recording's clock started before the gate opened, give the opening's time with --gate-time "
+                                  "{:.3g}; if it did not, the release came {:.3g} s later than the scenario's (its gate_open_s, or a "
+                                  "gate that opens slowly).",
+                                  shift, shift)
+                    : fmt::format("The recording's load comes {:.3g} s early: a clock started after the gate opened (the record's "
+                                  "first samples lost), or a release earlier than the scenario's.",
+                                  -shift));
+      return finish();
+    }
+  }
+
   // The fit's misfit of a parameter value run with k seeds: the features' χ² against the
   // recording, each σ² = s²·(1 + 1/k) + sensor² (one record about a k-seed mean), plus the force
   // history's χ² over the residual windows against the ensemble's band — the whole recording

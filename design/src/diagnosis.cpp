@@ -589,6 +589,27 @@ double history_deviation_z(double rmse_N, double floor_N, double seed_score_sd_N
   return (rmse_N - floor_N) / seed_score_sd_N;
 }
 
+bool is_instant_after_opening(std::string_view feature_name) {
+  return feature_name == "t_arrival_s" || feature_name == "t_peak_s" || feature_name == "t_probe_stop_s";
+}
+
+bool timing_only_mismatch(bool history_significant, double aligned_history_z, double history_gate, double time_shift_s,
+                          const std::vector<FeatureDeviation>& features) {
+  if (!history_significant || !std::isfinite(aligned_history_z) || !std::isfinite(history_gate) || aligned_history_z > history_gate ||
+      time_shift_s == 0.0) {
+    return false;
+  }
+  int significant_instants = 0;
+  for (const auto& d : features) {
+    const bool instant = is_instant_after_opening(d.name);
+    if (d.significant && !instant) return false;
+    if (!instant || !std::isfinite(d.observed) || !std::isfinite(d.predicted)) continue;
+    if ((d.observed - d.predicted) / time_shift_s < 0.5) return false;  // against the shift, or less than half of it
+    significant_instants += d.significant ? 1 : 0;
+  }
+  return significant_instants >= 2;
+}
+
 std::vector<std::size_t> signature_threshold_features(const std::vector<double>& signature_z, const std::vector<double>& deviation_z,
                                                       const std::vector<char>& scatter_free, double z_threshold) {
   std::vector<std::size_t> crossed;

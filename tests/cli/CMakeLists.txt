@@ -262,6 +262,25 @@ rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT d
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-concealed-rolling cli:diagnose-control PROPERTIES FIXTURES_REQUIRED diag_recordings)
 set_tests_properties(cli:diagnose-control PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+# The control recording as a logger armed 0.15 s before the gate opened would have written it: a
+# mismatch of timing alone, said as such with the --gate-time to give, and no mechanism tried;
+# with that --gate-time, no mismatch.
+foreach(record force probe-upstream)
+  add_test(NAME cli:diagnose-make-delayed-${record}
+    COMMAND ${CMAKE_COMMAND} -DWORK=${work} -DIN=diag-rec-control/${record}.csv -DOUT=diag-rec-delayed-${record}.csv -DDELAY_MS=150
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/delay-record.cmake)
+  set_tests_properties(cli:diagnose-make-delayed-${record} PROPERTIES FIXTURES_REQUIRED diag_recordings)
+endforeach()
+rampart_cli_test(diagnose-delayed-control 0
+  "verdict: unexplained.*The mismatch is one of timing alone: shifted by \\+0.1[456][0-9]* s.*none was tried.*give the opening's time with --gate-time 0.1[456].*warning: the recording matches the runs 0.1[456][0-9]* s later"
+  PRESENT diag-delayed/diagnosis.json PRESENT_REGEX "\"candidates\": \\[\\]"
+  ARGS diagnose ${tiny} diag-rec-delayed-force.csv --probe diag-rec-delayed-probe-upstream.csv --out diag-delayed --threads 2 --quiet
+       --run-cache diag-cache)
+rampart_cli_test(diagnose-delayed-control-gate-time 0 "verdict: no-significant-mismatch"
+  ARGS diagnose ${tiny} diag-rec-delayed-force.csv --probe diag-rec-delayed-probe-upstream.csv --gate-time 0.15 --out diag-delayed-gt
+       --threads 2 --quiet --run-cache diag-cache)
+set_tests_properties(cli:diagnose-delayed-control cli:diagnose-delayed-control-gate-time PROPERTIES
+  DEPENDS "cli:diagnose-make-delayed-force;cli:diagnose-make-delayed-probe-upstream;cli:diagnose-control")
 # A probe the engine cannot run leaves its value out with a warning, and the diagnosis goes on:
 # on the soft tiny flume (E = 0.4 MPa) a size spread of 0.5 takes a small grain past the overlap
 # limit even at half the time step; the concealed rolling resistance still ranks first.

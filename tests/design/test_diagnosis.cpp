@@ -520,3 +520,38 @@ TEST_CASE("a signature is extrapolated 1.5 probe steps, and probed again where i
   CHECK(design::signature_amplitude_cap(0.4, 0.4, 0.0, 1.5) == 0.0);
   CHECK_FALSE(design::reprobe_value(0.4, 0.4, 0.0, 1.5, 1.5));
 }
+
+TEST_CASE("timing_only_mismatch: a record that is the runs' load shifted in time, and nothing else") {
+  // peer-control with its clock started 0.3 s early (docs/diagnosis.md, unstable runs): best
+  // shift 0.291 s, aligned history z −0.2 against a gate of 6.62.
+  const auto dev = [](std::string name, double observed, double predicted, double z, bool significant) {
+    design::FeatureDeviation d;
+    d.name = std::move(name), d.observed = observed, d.predicted = predicted, d.z = z, d.significant = significant;
+    return d;
+  };
+  std::vector<design::FeatureDeviation> shifted{dev("t_arrival_s", 0.872, 0.586, 32.0, true), dev("t_rise_s", 0.379, 0.418, -1.9, false),
+                                                dev("F_peak_20ms_N", 9.1, 9.0, 0.9, false), dev("t_peak_s", 1.251, 1.004, 14.9, true),
+                                                dev("h_deposit_m", 0.172, 0.170, 2.8, false), dev("t_probe_stop_s", 1.533, 1.233, 72.5, true)};
+  CHECK(design::timing_only_mismatch(true, -0.2, 6.62, 0.291, shifted));
+  // Not when the aligned history is still off, nor when the history was inside its band anyway.
+  CHECK_FALSE(design::timing_only_mismatch(true, 20.0, 6.62, 0.291, shifted));
+  CHECK_FALSE(design::timing_only_mismatch(false, -0.2, 6.62, 0.291, shifted));
+  // Not when an amount is out too (a mechanism changes the deposit, the late load's height …).
+  auto with_amount = shifted;
+  with_amount[4].significant = true;
+  CHECK_FALSE(design::timing_only_mismatch(true, -0.2, 6.62, 0.291, with_amount));
+  // Not when an instant moved against the shift or by less than half of it: a clock moves them all.
+  auto against = shifted;
+  against[3].observed = 0.95;
+  CHECK_FALSE(design::timing_only_mismatch(true, -0.2, 6.62, 0.291, against));
+  // Not on one instant alone (the probe's stop alone left the band on several recordings with a
+  // concealed friction).
+  auto one = shifted;
+  one[0].significant = one[3].significant = false;
+  CHECK_FALSE(design::timing_only_mismatch(true, -0.2, 6.62, 0.291, one));
+  // Earlier as well as later.
+  std::vector<design::FeatureDeviation> early{dev("t_arrival_s", 0.40, 0.586, -20.0, true), dev("t_peak_s", 0.82, 1.004, -9.0, true)};
+  CHECK(design::timing_only_mismatch(true, 1.0, 6.62, -0.19, early));
+  CHECK(design::is_instant_after_opening("t_probe_stop_s"));
+  CHECK_FALSE(design::is_instant_after_opening("t_rise_s"));
+}

@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <rampart/design/run_record.h>
@@ -239,6 +240,25 @@ bool signature_needs_replicate(const std::vector<double>& signature_z, const std
 // total and the cells outside the band and every gating feature under 3σ, and was passed as no
 // mismatch.
 double history_deviation_z(double rmse_N, double floor_N, double seed_score_sd_N);
+
+// Whether a feature is an instant counted from the gate's opening (the arrival, the peak, the
+// probe's stop), which a clock offset or a later release moves and nothing else changes; the
+// durations and amounts stay (a rise time, a peak force).
+bool is_instant_after_opening(std::string_view feature_name);
+
+// A mismatch of timing alone (step 2 of docs/diagnosis.md): the force history leaves its band as
+// recorded, but shifted by the best time shift it is back at the floor (its z no more than the
+// gate); every significant feature is an instant after the opening, at least two are, and every
+// instant the recording gives moved with the shift (the same sign, at least half of it), as a
+// clock offset moves them all alike. Why: peer-control with its clock started 0.3 s early
+// matched the runs 0.291 s later at an RMSE of 0.490 N against a floor of 0.498 N (2.66 N as
+// recorded), its arrival, peak and probe stop 0.25–0.30 s late (+15σ to +73σ) and nothing else
+// beyond 2.9σ — and was diagnosed as polydispersity with basal friction for 20 minutes. A
+// mechanism changes the load's shape or its amounts too: over 96 stored diagnoses none met this,
+// though several had only the probe's stop beyond the band, or the history at its floor once
+// aligned (with the deposit or the late load's height out).
+bool timing_only_mismatch(bool history_significant, double aligned_history_z, double history_gate, double time_shift_s,
+                          const std::vector<FeatureDeviation>& features);
 
 // Where a probe crossed a threshold the recording did not cross: a feature without seed scatter
 // at the scenario's value (`scatter_free`: the retained mass when every grain stays behind the
