@@ -17,6 +17,7 @@
 #include <rampart/data/design_run.h>
 #include <rampart/data/run_cache.h>
 #include <rampart/data/scenario_run.h>
+#include <rampart/design/signal.h>
 #include <rampart/engine/clump.h>
 #include <rampart/engine/error.h>
 #include <rampart/engine/generation.h>
@@ -472,6 +473,39 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   design::FeatureOptions fo;
   fo.summary = summary_options(sc);
   fo.grain_diameter_m = engine::mass_median_diameter_m(sc.size);
+  // The arrival is read at a threshold well above the recording's noise, for every record alike
+  // (issue 7's "a threshold well above the noise"): where the scenario's own (flume-A: 1 N, the
+  // peer's rule) or, without one, the general rule's share of the recording's smoothed peak is not
+  // 5σ of it, 5σ is. Why: peer-control with 1 N of white noise on its total "arrived" at 0.005 s,
+  // left its noise unmeasured (no quiet samples before that), and was diagnosed as particle
+  // friction, `unexplained`, the history at +18 s.d. of its floor. (Without a given threshold each
+  // record would take its own, the noise-free runs a lower one than the recording.)
+  {
+    const bool given = fo.summary.arrival_threshold_N.has_value();
+    double threshold_N = fo.summary.arrival_threshold_N.value_or(0.0);
+    if (!given && !rec.force.t_s.empty()) {
+      const double dt = rec.force.t_s.size() > 1 ? (rec.force.t_s.back() - rec.force.t_s.front()) / static_cast<double>(rec.force.t_s.size() - 1) : 1.0;
+      const auto smooth = design::centred_moving_average(rec.force.total_N, static_cast<std::size_t>(std::max(1.0, std::round(fo.summary.smoothing_window_s / dt))));
+      threshold_N = fo.summary.arrival_peak_fraction * *std::max_element(smooth.begin(), smooth.end());
+    }
+    // A load cell's zero offset first (design::remove_zero_offset): a run reads exactly 0 before
+    // the flow arrives.
+    const double offset_N = design::remove_zero_offset(rec.force, design::quiet_until_s(rec.force, threshold_N, fo.summary.smoothing_window_s));
+    if (offset_N != 0.0) {
+      out.warnings.push_back(fmt::format("the recording's total reads {:.3g} N before the flow arrives, where every run reads 0: taken as the "
+                                         "load cells' zero offset and taken off (each cell its own)",
+                                         offset_N));
+    }
+    const double noise_N = design::sensor_noise_sd(rec.force, design::quiet_until_s(rec.force, threshold_N, fo.summary.smoothing_window_s));
+    const double well_above_N = design::ArrivalThresholdOptions{}.noise_multiple * noise_N;
+    if (threshold_N > 0.0 && well_above_N > threshold_N) {
+      fo.summary.arrival_threshold_N = well_above_N;
+      out.warnings.push_back(fmt::format("the recording's noise ({:.3g} N, s.d.) is too large for the arrival threshold of {:.3g} N ({}): the "
+                                         "arrival of every record, the runs' and the recording's, is read at {:.3g} N (5 s.d.) instead",
+                                         noise_N, threshold_N, given ? "the scenario's" : "the general rule's share of the peak",
+                                         well_above_N));
+    }
+  }
   Runner run{runner, o, out.interval_s, fo, out.runs, out.runs_reused, fnv1a64_hex(sc.text), std::nullopt, "ensemble"};
   if (o.run_cache) run.cache.emplace(*o.run_cache);
   run.until = span;

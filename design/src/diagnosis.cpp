@@ -175,6 +175,34 @@ double sensor_noise_sd(const ForceRecord& rec, double t_before_s) {
   return 1.4826 * d[d.size() / 2] / std::sqrt(2.0);
 }
 
+double quiet_until_s(const ForceRecord& rec, double threshold_N, double smoothing_s) {
+  if (rec.t_s.size() < 2) return 0.0;
+  const double dt = (rec.t_s.back() - rec.t_s.front()) / static_cast<double>(rec.t_s.size() - 1);
+  const auto window = static_cast<std::size_t>(std::max(1.0, std::round(smoothing_s / dt)));
+  const auto smooth = centred_moving_average(rec.total_N, window);
+  const double first_2_percent = rec.t_s[std::max<std::size_t>(2, rec.t_s.size() / 50) - 1];
+  const auto crossing = first_crossing(rec.t_s, smooth, threshold_N);
+  return crossing ? std::max(first_2_percent, crossing->t_s - 0.05) : rec.t_s.back();
+}
+
+double remove_zero_offset(ForceRecord& rec, double t_before_s) {
+  std::size_t n = 0;
+  while (n < rec.t_s.size() && rec.t_s[n] < t_before_s) ++n;
+  if (n < 8) return 0.0;
+  const auto offset_of = [&](const std::vector<double>& x) {
+    const auto quiet = arrival_threshold(std::span(x).first(n), x, ArrivalThresholdOptions{});  // its median and noise
+    const double se = 1.2533 * quiet.noise_sd_N / std::sqrt(static_cast<double>(n));
+    return std::abs(quiet.baseline_N) > 5.0 * se ? quiet.baseline_N : 0.0;  // 5: a false tare once in ~2 million channels
+  };
+  const double total = offset_of(rec.total_N);
+  for (double& v : rec.total_N) v -= total;
+  for (auto& cell : rec.cell_N) {
+    const double c = offset_of(cell);
+    for (double& v : cell) v -= c;
+  }
+  return total;
+}
+
 namespace {
 
 // Mean and sample standard deviation (n − 1); NaN mean when empty, NaN s.d. below two values.

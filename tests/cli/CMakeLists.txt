@@ -281,6 +281,20 @@ rampart_cli_test(diagnose-delayed-control-gate-time 0 "verdict: no-significant-m
        --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-delayed-control cli:diagnose-delayed-control-gate-time PROPERTIES
   DEPENDS "cli:diagnose-make-delayed-force;cli:diagnose-make-delayed-probe-upstream;cli:diagnose-control")
+# A noisy control recording (0.03 N of white noise on the total) against a scenario that states
+# its arrival threshold (0.05 N, under 2σ of the noise): the arrival of every record is read at
+# 5σ instead, and nothing is found (the threshold as stated had the noise "arrive" at 0.08 s and
+# basal friction explain it).
+rampart_cli_test(diagnose-noisy-recording 0
+  "sensor noise 0.030[0-9]* N.*verdict: no-significant-mismatch.*warning: the recording's noise \\(0.030[0-9]* N, s.d.\\) is too large for the arrival threshold of 0.05 N \\(the scenario's\\).* read at 0.15[0-9]* N"
+  ARGS diagnose ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-threshold.toml ${PROJECT_SOURCE_DIR}/tests/cli/recording-tiny-noisy.csv
+       --out diag-noisy --threads 2 --quiet --run-cache diag-cache)
+# A control recording whose load cells read 0.02 N high throughout (not tared): the offset read
+# before the flow arrives is taken off, and nothing is found (before, polydispersity "explained"
+# the late load 23 % high).
+rampart_cli_test(diagnose-offset-recording 0
+  "verdict: no-significant-mismatch.*warning: the recording's total reads 0.04 N before the flow arrives, where every run reads 0: taken as the load cells' zero offset"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-tiny-offset.csv --out diag-offset --threads 2 --quiet --run-cache diag-cache)
 # A probe the engine cannot run leaves its value out with a warning, and the diagnosis goes on:
 # on the soft tiny flume (E = 0.4 MPa) a size spread of 0.5 takes a small grain past the overlap
 # limit even at half the time step; the concealed rolling resistance still ranks first.

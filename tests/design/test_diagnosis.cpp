@@ -555,3 +555,45 @@ TEST_CASE("timing_only_mismatch: a record that is the runs' load shifted in time
   CHECK(design::is_instant_after_opening("t_probe_stop_s"));
   CHECK_FALSE(design::is_instant_after_opening("t_rise_s"));
 }
+
+TEST_CASE("quiet_until_s: the quiet start of a noisy record ends before its smoothed load rises, not at its first noisy sample") {
+  design::ForceRecord rec;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (int i = 1; i <= 2500; ++i) {
+    const double t = 0.001 * i;
+    rec.t_s.push_back(t);
+    rec.total_N.push_back((t > 0.6 ? 10.0 : 0.0) + noise(rng));  // 1 N of noise, a 10 N load from 0.6 s
+  }
+  // The first sample above 1 N comes within a few ms; the 20 ms mean crosses at the load.
+  const double quiet = design::quiet_until_s(rec, 1.0, 0.020);
+  CHECK(quiet == doctest::Approx(0.55).epsilon(0.02));
+  CHECK(design::sensor_noise_sd(rec, quiet) == doctest::Approx(1.0).epsilon(0.1));
+  // Never less than the record's first 2 %: its noise is read there even if the mean rose at once.
+  CHECK(design::quiet_until_s(rec, -5.0, 0.020) == doctest::Approx(0.050));
+  // A record that never rises is quiet throughout.
+  CHECK(design::quiet_until_s(rec, 100.0, 0.020) == doctest::Approx(2.5));
+}
+
+TEST_CASE("remove_zero_offset: a load cell's zero drift is taken off each channel; noise about zero is left alone") {
+  design::ForceRecord rec;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  rec.cell_N.resize(2);
+  for (int i = 1; i <= 2500; ++i) {
+    const double t = 0.001 * i, load = t > 0.6 ? 4.0 : 0.0;
+    rec.t_s.push_back(t);
+    rec.cell_N[0].push_back(load + 0.3 + noise(rng));  // cell 1 drifted by 0.3 N
+    rec.cell_N[1].push_back(load + noise(rng));        // cell 2 at zero
+    rec.total_N.push_back(rec.cell_N[0].back() + rec.cell_N[1].back());
+  }
+  auto tared = rec;
+  CHECK(design::remove_zero_offset(tared, 0.55) == doctest::Approx(0.3).epsilon(0.05));
+  CHECK(tared.total_N.back() == doctest::Approx(rec.total_N.back() - 0.3).epsilon(0.01));
+  CHECK(tared.cell_N[0].back() == doctest::Approx(rec.cell_N[0].back() - 0.3).epsilon(0.01));
+  CHECK(tared.cell_N[1] == rec.cell_N[1]);  // within its own noise: untouched
+  // Too few quiet samples to tell: nothing is taken off.
+  auto short_quiet = rec;
+  CHECK(design::remove_zero_offset(short_quiet, 0.005) == 0.0);
+  CHECK(short_quiet.total_N == rec.total_N);
+}
