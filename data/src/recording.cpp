@@ -134,6 +134,18 @@ Recording read_recording(const RecordingFiles& files, int expected_cells, double
       for (std::size_t i = 0; i < cn.size(); ++i) f.total_N[i] += cn[i];
     }
   }
+  // The load on a rigid barrier pushes it downstream (Rampart's + sign, as the runs'): a record
+  // whose load is mostly negative was logged with the other sign convention, and would be
+  // compared with the runs as no load at all.
+  {
+    const double most_N = f.total_N.empty() ? 0.0 : *std::max_element(f.total_N.begin(), f.total_N.end());
+    const double least_N = f.total_N.empty() ? 0.0 : *std::min_element(f.total_N.begin(), f.total_N.end());
+    if (least_N < 0.0 && most_N < 0.5 * -least_N) {
+      throw InputError(fmt::format("{}: the load is negative (down to {:.4g} N, up to only {:.4g} N); allowed: the force on the barrier "
+                                   "positive, downstream + (negate the record's force columns)",
+                                   t.source(), least_N, most_N));
+    }
+  }
   if (f.cell_N.empty()) f.cell_N.push_back(f.total_N);
   rec.has_cells = !cells.empty();
   rec.has_total = total.has_value();

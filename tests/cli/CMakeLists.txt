@@ -414,6 +414,9 @@ rampart_cli_test(diagnose-observed-bad-key-text 2 "observed-bad-key-text.json: h
 # A spreadsheet's exports: semicolons are named as the separator (not taken for a time column in
 # another unit); a byte-order mark and CRLF line ends are read through, so the error found is the
 # file's real one, the NaN on line 3.
+# A load logged with the other sign convention (compression negative) is refused, not read as no load.
+rampart_cli_test(diagnose-negative-recording 2 "recording-negative.csv: the load is negative \\(down to -0.4 N, up to only 0 N\\); allowed: the force on the barrier positive"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-negative.csv)
 rampart_cli_test(diagnose-semicolon-recording 2 "recording-semicolon.csv:1: header 't_s;F_total_N;F_cell1_N;F_cell2_N' is one column; allowed: fields separated by commas"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-semicolon.csv)
 rampart_cli_test(diagnose-bom-crlf-recording 2 "recording-bom-crlf.csv:3:7: column 'F_total_N' has 'nan'"
