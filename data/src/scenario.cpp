@@ -261,8 +261,8 @@ Scenario parse_scenario(std::string_view text, std::string origin, const std::fi
     }
     b.finish();
     if (!(s.barrier.x_m > s.gate_x_m && s.barrier.x_m < s.length_m)) {
-      throw InputError(fmt::format("{}: barrier.x_m = {} must lie between reservoir.gate_x_m = {} and flume.length_m = {}",
-                                   origin, s.barrier.x_m, s.gate_x_m, s.length_m));
+      throw InputError(fmt::format("{} {}: must lie between reservoir.gate_x_m = {} and flume.length_m = {}", b.at("x_m"), s.barrier.x_m,
+                                   s.gate_x_m, s.length_m));
     }
   }
   {
@@ -355,6 +355,13 @@ Scenario parse_scenario(std::string_view text, std::string origin, const std::fi
     p.x_min_m = t.required_number("x_min_m", "upstream end of the probe window");
     p.x_max_m = t.required_number("x_max_m", "downstream end of the probe window");
     if (!(p.x_max_m > p.x_min_m)) throw InputError(fmt::format("{} {}: must exceed x_min_m = {}", t.at("x_max_m"), p.x_max_m, p.x_min_m));
+    // A window off the flume would record nothing, and every feature read from it would be empty.
+    if (!(p.x_min_m >= 0.0 && p.x_min_m < s.length_m)) {
+      throw InputError(fmt::format("{} {}: allowed: 0 <= x_min_m < flume.length_m = {} m (the window on the flume)", t.at("x_min_m"), p.x_min_m, s.length_m));
+    }
+    if (!(p.x_max_m <= s.length_m)) {
+      throw InputError(fmt::format("{} {}: allowed: x_max_m <= flume.length_m = {} m (the window on the flume)", t.at("x_max_m"), p.x_max_m, s.length_m));
+    }
     t.finish();
     s.probes.push_back(p);
   }

@@ -155,7 +155,11 @@ TEST_CASE("scenario errors name the file, the line, the key, the value and what 
   CHECK(error_of(edited("load_cells = 2", "load_cells = 2.5")) == doctest::Contains("barrier.load_cells 2.5: allowed: a whole number 1..64"));
   CHECK(error_of(edited("", "[output2]\nx = 1")) == doctest::Contains("unknown key"));
   CHECK(error_of(edited("slope_deg = 30.0", "slope_deg = 95.0")) == doctest::Contains("gravity.slope_deg 95: allowed 0 <= value < 90"));
-  CHECK(error_of(edited("x_m = 0.40", "x_m = 0.05")) == doctest::Contains("must lie between reservoir.gate_x_m"));
+  CHECK(error_of(edited("x_m = 0.40", "x_m = 0.05")) == doctest::Contains("s.toml:26: barrier.x_m 0.05: must lie between reservoir.gate_x_m"));
+  // A probe window off the flume would record nothing.
+  CHECK(error_of(edited("x_min_m = 0.25\nx_max_m = 0.35", "x_min_m = 5.25\nx_max_m = 5.35")) ==
+        doctest::Contains("s.toml:57: probe.x_min_m 5.25: allowed: 0 <= x_min_m < flume.length_m = 0.45 m"));
+  CHECK(error_of(edited("x_max_m = 0.35", "x_max_m = 0.6")) == doctest::Contains("s.toml:58: probe.x_max_m 0.6: allowed: x_max_m <= flume.length_m"));
   CHECK(error_of(edited("distribution = \"uniform\"", "distribution = \"lognormal\"")) ==
         doctest::Contains("material.size.distribution \"lognormal\": allowed: monodisperse, uniform, grading"));
   CHECK(error_of("name = \"x\"\n[run]\nduration_s = 1\n[flume\n") == doctest::Contains("s.toml:4:"));
