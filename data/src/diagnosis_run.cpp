@@ -592,6 +592,26 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   out.feature_names = stats.names;
   out.feature_units = stats.units;
   if (out.noise_sd_N == 0.0) out.notes.push_back("sensor noise: fewer than 8 samples before the flow arrives; taken as 0");
+  // A load cell that reads one value throughout (a dead channel, a cable off) where the runs load
+  // it: said, for its share of the load and its windows are then a fault of the record, which no
+  // mechanism explains. Only a warning — the cell is compared as recorded.
+  if (rec_in.has_cells && !ens.cells.empty()) {
+    for (std::size_t c = 0; c < rec.force.cell_N.size(); ++c) {
+      const auto& x = rec.force.cell_N[c];
+      if (x.empty()) continue;
+      const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+      double runs_peak_N = 0.0;
+      for (const auto& run_cells : ens.cells) {
+        if (c < run_cells.size() && !run_cells[c].empty()) runs_peak_N += *std::max_element(run_cells[c].begin(), run_cells[c].end());
+      }
+      runs_peak_N /= static_cast<double>(ens.cells.size());
+      if (*hi - *lo <= 6.0 * out.noise_sd_N && runs_peak_N > 10.0 * std::max(out.noise_sd_N, 1e-9) && runs_peak_N > 0.0) {
+        out.warnings.push_back(fmt::format("load cell {} reads {:.3g}–{:.3g} N throughout, where the runs load it up to {:.3g} N on average: a "
+                                           "dead channel? Its load and its share are compared as recorded",
+                                           c + 1, *lo, *hi, runs_peak_N));
+      }
+    }
+  }
 
   const auto mean_before = design::mean_series(ens.totals);
   const std::size_t n = std::min(rec.force.total_N.size(), mean_before.size());

@@ -295,6 +295,16 @@ rampart_cli_test(diagnose-noisy-recording 0
 rampart_cli_test(diagnose-offset-recording 0
   "verdict: no-significant-mismatch.*warning: the recording's total reads 0.04 N before the flow arrives, where every run reads 0: taken as the load cells' zero offset"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-tiny-offset.csv --out diag-offset --threads 2 --quiet --run-cache diag-cache)
+# A load cell that reads 0 throughout where the runs load it is named as a possible dead channel.
+add_test(NAME cli:diagnose-make-dead-channel
+  COMMAND ${CMAKE_COMMAND} -DWORK=${work} -DIN=diag-rec-control/force.csv -DOUT=diag-rec-dead-channel.csv
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/dead-channel.cmake)
+set_tests_properties(cli:diagnose-make-dead-channel PROPERTIES FIXTURES_REQUIRED diag_recordings)
+rampart_cli_test(diagnose-dead-channel 0
+  "warning: load cell 2 reads 0–0 N throughout, where the runs load it up to 0.1[0-9]* N on average: a dead channel"
+  ARGS diagnose ${tiny} diag-rec-dead-channel.csv --out diag-dead-channel --quick --mechanisms rolling_resistance --threads 2 --quiet
+       --run-cache diag-cache)
+set_tests_properties(cli:diagnose-dead-channel PROPERTIES DEPENDS "cli:diagnose-make-dead-channel;cli:diagnose-control")
 # A probe the engine cannot run leaves its value out with a warning, and the diagnosis goes on:
 # on the soft tiny flume (E = 0.4 MPa) a size spread of 0.5 takes a small grain past the overlap
 # limit even at half the time step; the concealed rolling resistance still ranks first.

@@ -1,0 +1,10 @@
+# cmake -DWORK=dir -DIN=file.csv -DOUT=file.csv -P dead-channel.cmake (paths in WORK)
+# The record with its last column (the top load cell) reading 0 throughout: a dead channel.
+file(STRINGS "${WORK}/${IN}" lines)
+list(POP_FRONT lines header)
+set(out "${header}\n")
+foreach(row ${lines})
+  string(REGEX REPLACE ",[^,]*$" ",0" row "${row}")
+  string(APPEND out "${row}\n")
+endforeach()
+file(WRITE "${WORK}/${OUT}" "${out}")
