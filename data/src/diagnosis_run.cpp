@@ -605,7 +605,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         if (c < run_cells.size() && !run_cells[c].empty()) runs_peak_N += *std::max_element(run_cells[c].begin(), run_cells[c].end());
       }
       runs_peak_N /= static_cast<double>(ens.cells.size());
-      if (*hi - *lo <= 6.0 * out.noise_sd_N && runs_peak_N > 10.0 * std::max(out.noise_sd_N, 1e-9) && runs_peak_N > 0.0) {
+      if (*hi - *lo <= 6.0 * out.noise_sd_N && runs_peak_N > 10.0 * std::max(out.noise_sd_N, 1e-9)) {
         out.warnings.push_back(fmt::format("load cell {} reads {:.3g}–{:.3g} N throughout, where the runs load it up to {:.3g} N on average: a "
                                            "dead channel? Its load and its share are compared as recorded",
                                            c + 1, *lo, *hi, runs_peak_N));
