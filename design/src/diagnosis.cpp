@@ -131,22 +131,33 @@ ForceRecord resample_force(const ForceRecord& f, double interval_s) {
   // A load-cell sample is the mean over the window ending at its time, so window k holds the
   // samples with k·w < t ≤ (k+1)·w (window_means of signal.h is [start, end): not this).
   const auto window_of = [&](double t) { return static_cast<long>(std::ceil(t / interval_s - 1e-9)) - 1; };
-  const auto group = [&](const std::vector<double>& v, std::vector<double>& o, bool times) {
-    long current = window_of(f.t_s.front());
-    double sum = 0.0;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i <= v.size(); ++i) {
-      const long k = i < v.size() ? window_of(f.t_s[i]) : current + 1;
-      if (k != current) {
-        if (n) o.push_back(times ? (static_cast<double>(current) + 1.0) * interval_s : sum / static_cast<double>(n));
-        current = k, sum = 0.0, n = 0;
+  const long first = window_of(f.t_s.front()), last = window_of(f.t_s.back());
+  // Every window from the first to the last, so that sample k of the result is window k of the
+  // run it is compared with: a window that holds no sample (a logger's jittered clock puts two
+  // samples in one window and none in the next) takes the record interpolated at its end. Until
+  // 2026-12-24 it was left out, and the tiny control recording with ±0.2 ms of jitter on its
+  // 1 ms clock lost a quarter of its samples, slid 0.1 s against the runs and read `unexplained`.
+  const auto resample = [&](const std::vector<double>& v, std::vector<double>& o) {
+    std::size_t i = 0;
+    for (long k = first; k <= last; ++k) {
+      const double t_end = (static_cast<double>(k) + 1.0) * interval_s;
+      double sum = 0.0;
+      std::size_t n = 0;
+      while (i < v.size() && window_of(f.t_s[i]) == k) sum += v[i], ++n, ++i;
+      if (n > 0) {
+        o.push_back(sum / static_cast<double>(n));
+      } else {
+        // i is the first sample after the window, i − 1 (at least one, the first window holds
+        // the first sample) the last before it.
+        const std::size_t b = std::min(i, v.size() - 1), a = b - 1;
+        const double u = (t_end - f.t_s[a]) / (f.t_s[b] - f.t_s[a]);
+        o.push_back(v[a] + std::clamp(u, 0.0, 1.0) * (v[b] - v[a]));
       }
-      if (i < v.size()) sum += v[i], ++n;
     }
   };
-  group(f.total_N, out.t_s, true);
-  group(f.total_N, out.total_N, false);
-  for (std::size_t c = 0; c < f.cell_N.size(); ++c) group(f.cell_N[c], out.cell_N[c], false);
+  for (long k = first; k <= last; ++k) out.t_s.push_back((static_cast<double>(k) + 1.0) * interval_s);
+  resample(f.total_N, out.total_N);
+  for (std::size_t c = 0; c < f.cell_N.size(); ++c) resample(f.cell_N[c], out.cell_N[c]);
   return out;
 }
 

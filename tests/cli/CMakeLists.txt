@@ -295,6 +295,11 @@ rampart_cli_test(diagnose-noisy-recording 0
 rampart_cli_test(diagnose-offset-recording 0
   "verdict: no-significant-mismatch.*warning: the recording's total reads 0.04 N before the flow arrives, where every run reads 0: taken as the load cells' zero offset"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-tiny-offset.csv --out diag-offset --threads 2 --quiet --run-cache diag-cache)
+# A logger's jittered clock (±0.2 ms on 1 ms stamps): every window of the grid is kept, so the
+# record stays aligned with the runs (windows left empty were dropped, and it slid 0.1 s).
+rampart_cli_test(diagnose-jittered-recording 0 "time shift \\+0.00[0-9] s.*verdict: no-significant-mismatch"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-tiny-jitter.csv --out diag-jitter --threads 2 --quiet --run-cache diag-cache)
+set_tests_properties(cli:diagnose-jittered-recording PROPERTIES DEPENDS cli:diagnose-control)
 # A load cell that reads 0 throughout where the runs load it is named as a possible dead channel.
 add_test(NAME cli:diagnose-make-dead-channel
   COMMAND ${CMAKE_COMMAND} -DWORK=${work} -DIN=diag-rec-control/force.csv -DOUT=diag-rec-dead-channel.csv

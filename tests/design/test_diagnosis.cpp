@@ -137,6 +137,30 @@ TEST_CASE("resampling to a coarser load cell: window means on the grid from t = 
   CHECK(design::resample_force(r.force, 0.0005).t_s.size() == 2000);
 }
 
+TEST_CASE("resampling a jittered clock: every window is kept, an empty one interpolated at its end") {
+  // A 1 ms logger whose stamps wander by ±0.2 ms, put on a 1.003 ms grid (its median step):
+  // some windows hold two samples and the next none.
+  design::ForceRecord f;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.0002, 0.0002);
+  for (int i = 1; i <= 1000; ++i) {
+    f.t_s.push_back(0.001 * i + jitter(rng));
+    f.total_N.push_back(2.0 * f.t_s.back());  // a ramp: interpolation is exact on it
+  }
+  f.cell_N = {f.total_N};
+  const double w = 0.001003;
+  const auto c = design::resample_force(f, w);
+  const long first = static_cast<long>(std::ceil(f.t_s.front() / w - 1e-9)) - 1, last = static_cast<long>(std::ceil(f.t_s.back() / w - 1e-9)) - 1;
+  REQUIRE(c.t_s.size() == static_cast<std::size_t>(last - first + 1));
+  for (std::size_t k = 1; k < c.t_s.size(); ++k) CHECK(c.t_s[k] - c.t_s[k - 1] == doctest::Approx(w));
+  // Each value lies within the window's span of the ramp (a mean of its samples, or the ramp at its end).
+  for (std::size_t k = 0; k < c.t_s.size(); ++k) {
+    CHECK(c.total_N[k] <= 2.0 * c.t_s[k] + 1e-9);
+    CHECK(c.total_N[k] >= 2.0 * (c.t_s[k] - w) - 1e-9);
+  }
+  CHECK(c.cell_N[0] == c.total_N);
+}
+
 TEST_CASE("sensor noise from the quiet part of a record") {
   const auto r = synthetic(0.0, 0.05, 7);
   CHECK(design::sensor_noise_sd(r.force, 0.45) == doctest::Approx(0.05).epsilon(0.12));
