@@ -514,6 +514,11 @@ std::filesystem::path temp_beside(const std::filesystem::path& path) {
 
 int write_pdf(const std::filesystem::path& path, const Document& doc) {
   ensure_gui();
+  // Said before Qt tries (and prints its own "QPainter::begin(): Returned false").
+  const auto folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  if (std::error_code ec; !std::filesystem::is_directory(folder, ec)) {
+    throw IoError(fmt::format("{}: cannot write the PDF: the folder {} does not exist", path.string(), folder.string()));
+  }
   const auto tmp = temp_beside(path);
   int pages = 0;
   {

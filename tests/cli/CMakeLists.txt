@@ -38,6 +38,8 @@ rampart_cli_test(report-from-json 0 "report written: from-json.pdf \\([0-9] page
   PRESENT from-json.pdf ARGS report ${PROJECT_SOURCE_DIR}/tests/cli/hand-check-result.json --out from-json.pdf --lambda 40)
 rampart_cli_test(report-bad-extension 2 "--out r.txt: allowed: a path ending in .pdf" ABSENT r.txt
   ARGS report ${PROJECT_SOURCE_DIR}/tests/cli/hand-check-result.json --out r.txt)
+rampart_cli_test(report-no-folder 3 "no-such-folder/r.pdf: cannot write the PDF: the folder no-such-folder does not exist"
+  ARGS report ${PROJECT_SOURCE_DIR}/tests/cli/hand-check-result.json --out no-such-folder/r.pdf)
 rampart_cli_test(report-missing-result 3 "RESULT nope.json: cannot read the file" ARGS report nope.json --out r.pdf)
 rampart_cli_test(report-incomplete-result 2 "result-incomplete-design.json: not a complete 'design' result: key 'case' not found"
   ABSENT r-incomplete.pdf ARGS report ${PROJECT_SOURCE_DIR}/tests/cli/result-incomplete-design.json --out r-incomplete.pdf)
