@@ -481,29 +481,23 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // friction, `unexplained`, the history at +18 s.d. of its floor. (Without a given threshold each
   // record would take its own, the noise-free runs a lower one than the recording.)
   {
-    const bool given = fo.summary.arrival_threshold_N.has_value();
-    double threshold_N = fo.summary.arrival_threshold_N.value_or(0.0);
-    if (!given && !rec.force.t_s.empty()) {
-      const double dt = rec.force.t_s.size() > 1 ? (rec.force.t_s.back() - rec.force.t_s.front()) / static_cast<double>(rec.force.t_s.size() - 1) : 1.0;
-      const auto smooth = design::centred_moving_average(rec.force.total_N, static_cast<std::size_t>(std::max(1.0, std::round(fo.summary.smoothing_window_s / dt))));
-      threshold_N = fo.summary.arrival_peak_fraction * *std::max_element(smooth.begin(), smooth.end());
-    }
     // A load cell's zero offset first (design::remove_zero_offset): a run reads exactly 0 before
     // the flow arrives.
-    const double offset_N = design::remove_zero_offset(rec.force, design::quiet_until_s(rec.force, threshold_N, fo.summary.smoothing_window_s));
+    const double offset_N = design::remove_zero_offset(rec.force, design::quiet_start(rec.force, fo.summary).until_s);
     if (offset_N != 0.0) {
       out.warnings.push_back(fmt::format("the recording's total reads {:.3g} N before the flow arrives, where every run reads 0: taken as the "
                                          "load cells' zero offset and taken off (each cell its own)",
                                          offset_N));
     }
-    const double noise_N = design::sensor_noise_sd(rec.force, design::quiet_until_s(rec.force, threshold_N, fo.summary.smoothing_window_s));
+    const auto quiet = design::quiet_start(rec.force, fo.summary);
+    const double noise_N = design::sensor_noise_sd(rec.force, quiet.until_s);
     const double well_above_N = design::ArrivalThresholdOptions{}.noise_multiple * noise_N;
-    if (threshold_N > 0.0 && well_above_N > threshold_N) {
-      fo.summary.arrival_threshold_N = well_above_N;
+    if (quiet.threshold_N > 0.0 && well_above_N > quiet.threshold_N) {
       out.warnings.push_back(fmt::format("the recording's noise ({:.3g} N, s.d.) is too large for the arrival threshold of {:.3g} N ({}): the "
                                          "arrival of every record, the runs' and the recording's, is read at {:.3g} N (5 s.d.) instead",
-                                         noise_N, threshold_N, given ? "the scenario's" : "the general rule's share of the peak",
-                                         well_above_N));
+                                         noise_N, quiet.threshold_N,
+                                         fo.summary.arrival_threshold_N ? "the scenario's" : "the general rule's share of the peak", well_above_N));
+      fo.summary.arrival_threshold_N = well_above_N;
     }
   }
   Runner run{runner, o, out.interval_s, fo, out.runs, out.runs_reused, fnv1a64_hex(sc.text), std::nullopt, "ensemble"};
@@ -723,9 +717,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     const double aligned_z = design::history_deviation_z(out.rmse_before_aligned_N, out.rmse_floor_N, out.history.seed_score_sd_N);
     if (design::timing_only_mismatch(out.history.significant, aligned_z, out.history.gate, out.time_shift_s, out.before)) {
       out.verdict = "unexplained";
-      for (const auto* d : significant) out.unexplained_features.push_back(d->name);
       std::vector<std::string> moved;
-      for (const auto* d : significant) moved.push_back(fmt::format("{} {:+.1f}σ", d->name, d->z));
+      for (const auto* d : significant) {
+        out.unexplained_features.push_back(d->name);
+        moved.push_back(fmt::format("{} {:+.1f}σ", d->name, d->z));
+      }
       const double shift = out.time_shift_s;
       out.warnings.push_back(fmt::format("the recording matches the runs {:.3g} s {} (aligned RMSE {:.3g} N against a floor of {:.3g} N): "
                                          "a timing offset, not a mechanism; {}",

@@ -1,9 +1,11 @@
 #include <rampart/data/recording.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <rampart/data/atomic_file.h>
 #include <rampart/data/csv_table.h>
 #include <rampart/design/signal.h>
@@ -138,8 +140,8 @@ Recording read_recording(const RecordingFiles& files, int expected_cells, double
   // whose load is mostly negative was logged with the other sign convention, and would be
   // compared with the runs as no load at all.
   {
-    const double most_N = f.total_N.empty() ? 0.0 : *std::max_element(f.total_N.begin(), f.total_N.end());
-    const double least_N = f.total_N.empty() ? 0.0 : *std::min_element(f.total_N.begin(), f.total_N.end());
+    const auto [least, most] = std::minmax_element(f.total_N.begin(), f.total_N.end());
+    const double least_N = f.total_N.empty() ? 0.0 : *least, most_N = f.total_N.empty() ? 0.0 : *most;
     if (least_N < 0.0 && most_N < 0.5 * -least_N) {
       throw InputError(fmt::format("{}: the load is negative (down to {:.4g} N, up to only {:.4g} N); allowed: the force on the barrier "
                                    "positive, downstream + (negate the record's force columns)",
@@ -194,10 +196,9 @@ Recording read_recording(const RecordingFiles& files, int expected_cells, double
     for (auto it = j.begin(); it != j.end(); ++it) {
       // The key is named before its value is judged.
       const std::string& key = it.key();
-      if (key != "deposit_height_m" && key != "retained_mass_kg" && key != "deposit_height_sd_m" && key != "retained_mass_sd_kg") {
-        throw InputError(fmt::format("{}: {}: unknown key; allowed: deposit_height_m, retained_mass_kg, deposit_height_sd_m, "
-                                     "retained_mass_sd_kg",
-                                     files.observed_json->string(), key));
+      constexpr std::array<std::string_view, 4> keys{"deposit_height_m", "retained_mass_kg", "deposit_height_sd_m", "retained_mass_sd_kg"};
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+        throw InputError(fmt::format("{}: {}: unknown key; allowed: {}", files.observed_json->string(), key, fmt::join(keys, ", ")));
       }
       if (!it.value().is_number() || !std::isfinite(it.value().get<double>())) {
         throw InputError(fmt::format("{}: {} {}: must be a finite number", files.observed_json->string(), key, it.value().dump()));

@@ -186,14 +186,15 @@ double sensor_noise_sd(const ForceRecord& rec, double t_before_s) {
   return 1.4826 * d[d.size() / 2] / std::sqrt(2.0);
 }
 
-double quiet_until_s(const ForceRecord& rec, double threshold_N, double smoothing_s) {
-  if (rec.t_s.size() < 2) return 0.0;
-  const double dt = (rec.t_s.back() - rec.t_s.front()) / static_cast<double>(rec.t_s.size() - 1);
-  const auto window = static_cast<std::size_t>(std::max(1.0, std::round(smoothing_s / dt)));
-  const auto smooth = centred_moving_average(rec.total_N, window);
+QuietStart quiet_start(const ForceRecord& rec, const SummaryOptions& o) {
+  QuietStart q;
+  if (rec.t_s.size() < 2) return q;
+  const auto smooth = centred_moving_average(rec.total_N, smoothing_samples(rec, o));
+  q.threshold_N = o.arrival_threshold_N.value_or(o.arrival_peak_fraction * *std::max_element(smooth.begin(), smooth.end()));
   const double first_2_percent = rec.t_s[std::max<std::size_t>(2, rec.t_s.size() / 50) - 1];
-  const auto crossing = first_crossing(rec.t_s, smooth, threshold_N);
-  return crossing ? std::max(first_2_percent, crossing->t_s - 0.05) : rec.t_s.back();
+  const auto crossing = first_crossing(rec.t_s, smooth, q.threshold_N);
+  q.until_s = crossing ? std::max(first_2_percent, crossing->t_s - 0.05) : rec.t_s.back();
+  return q;
 }
 
 double remove_zero_offset(ForceRecord& rec, double t_before_s) {

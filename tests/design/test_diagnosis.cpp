@@ -580,7 +580,7 @@ TEST_CASE("timing_only_mismatch: a record that is the runs' load shifted in time
   CHECK_FALSE(design::is_instant_after_opening("t_rise_s"));
 }
 
-TEST_CASE("quiet_until_s: the quiet start of a noisy record ends before its smoothed load rises, not at its first noisy sample") {
+TEST_CASE("quiet_start: the quiet start of a noisy record ends before its smoothed load rises, not at its first noisy sample") {
   design::ForceRecord rec;
   std::mt19937_64 rng(3);
   std::normal_distribution<double> noise(0.0, 1.0);
@@ -589,14 +589,23 @@ TEST_CASE("quiet_until_s: the quiet start of a noisy record ends before its smoo
     rec.t_s.push_back(t);
     rec.total_N.push_back((t > 0.6 ? 10.0 : 0.0) + noise(rng));  // 1 N of noise, a 10 N load from 0.6 s
   }
+  design::SummaryOptions o;
+  o.arrival_threshold_N = 1.0;
   // The first sample above 1 N comes within a few ms; the 20 ms mean crosses at the load.
-  const double quiet = design::quiet_until_s(rec, 1.0, 0.020);
-  CHECK(quiet == doctest::Approx(0.55).epsilon(0.02));
-  CHECK(design::sensor_noise_sd(rec, quiet) == doctest::Approx(1.0).epsilon(0.1));
+  const auto quiet = design::quiet_start(rec, o);
+  CHECK(quiet.threshold_N == 1.0);
+  CHECK(quiet.until_s == doctest::Approx(0.55).epsilon(0.02));
+  CHECK(design::sensor_noise_sd(rec, quiet.until_s) == doctest::Approx(1.0).epsilon(0.1));
+  // Without a threshold of its own, the general rule's share of the smoothed peak (0.1 × ~10 N).
+  o.arrival_threshold_N.reset();
+  CHECK(design::quiet_start(rec, o).threshold_N == doctest::Approx(1.0).epsilon(0.1));
+  CHECK(design::quiet_start(rec, o).until_s == doctest::Approx(0.55).epsilon(0.02));
   // Never less than the record's first 2 %: its noise is read there even if the mean rose at once.
-  CHECK(design::quiet_until_s(rec, -5.0, 0.020) == doctest::Approx(0.050));
+  o.arrival_threshold_N = -5.0;
+  CHECK(design::quiet_start(rec, o).until_s == doctest::Approx(0.050));
   // A record that never rises is quiet throughout.
-  CHECK(design::quiet_until_s(rec, 100.0, 0.020) == doctest::Approx(2.5));
+  o.arrival_threshold_N = 100.0;
+  CHECK(design::quiet_start(rec, o).until_s == doctest::Approx(2.5));
 }
 
 TEST_CASE("remove_zero_offset: a load cell's zero drift is taken off each channel; noise about zero is left alone") {

@@ -45,12 +45,18 @@ ForceRecord resample_force(const ForceRecord& force, double interval_s);
 // Robust σ of the recording's sensor noise from its samples before t_before_s (first
 // differences, design/signal.h); 0 when fewer than 8 samples lie there.
 double sensor_noise_sd(const ForceRecord& recording, double t_before_s);
-// Where a record's quiet start ends, for sensor_noise_sd before any run is made: 0.05 s before its
-// centred moving mean over smoothing_s first exceeds threshold_N (the mean's noise is √w smaller
-// than a sample's, so a noisy record's first sample above the threshold is no arrival), and no
-// earlier than the end of the record's first 2 % (the rule of the summary's own threshold: a flow
-// takes longer than that to reach any barrier in these tests).
-double quiet_until_s(const ForceRecord& recording, double threshold_N, double smoothing_s);
+// A record's quiet start, for sensor_noise_sd and remove_zero_offset before any run is made: it
+// ends 0.05 s before the record's centred moving mean (options.smoothing_window_s) first exceeds
+// the arrival threshold — the options' own, or without one the general rule's share of that
+// mean's peak (options.arrival_peak_fraction) — and no earlier than the end of the record's
+// first 2 % (the summary's own rule: a flow takes longer than that to reach any barrier in these
+// tests). The mean's noise is √w smaller than a sample's, so a noisy record's first sample above
+// the threshold is no arrival.
+struct QuietStart {
+  double until_s = 0.0;
+  double threshold_N = 0.0;  // the threshold it was read against
+};
+QuietStart quiet_start(const ForceRecord& recording, const SummaryOptions& options);
 // A load cell's zero offset: each channel's (the total's and every cell's) median over the samples
 // before t_before_s, where a run's force is exactly zero, is taken off the channel when it lies
 // beyond 5 standard errors of that median (1.2533·σ_noise/√n, σ_noise that channel's first-
