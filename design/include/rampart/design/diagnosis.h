@@ -273,7 +273,7 @@ bool is_instant_after_opening(std::string_view feature_name);
 // matched the runs 0.291 s later at an RMSE of 0.490 N against a floor of 0.498 N (2.66 N as
 // recorded), its arrival, peak and probe stop 0.25–0.30 s late (+15σ to +73σ) and nothing else
 // beyond 2.9σ — and was diagnosed as polydispersity with basal friction for 20 minutes. A
-// mechanism changes the load's shape or its amounts too: over 96 stored diagnoses none met this,
+// mechanism changes the load's shape or its amounts too: over 116 stored diagnoses none met this,
 // though several had only the probe's stop beyond the band, or the history at its floor once
 // aligned (with the deposit or the late load's height out).
 bool timing_only_mismatch(bool history_significant, double aligned_history_z, double history_gate, double time_shift_s,
