@@ -84,8 +84,12 @@ Recording read_recording(const RecordingFiles& files, int expected_cells, double
   for (std::size_t c = 0; c < t.header().size(); ++c) {
     const std::string& h = t.header()[c];
     if (c == tc) continue;
+    if (h.size() > 3 && h.substr(h.size() - 3) == "_kN") {
+      throw InputError(fmt::format("{}: column '{}': forces must be in N; allowed: {}N (the values times 1000)", t.where_header(c), h,
+                                   h.substr(0, h.size() - 2)));
+    }
     if (!design::scaling_for_column(h)) {
-      // A lab file in kN reads as "no unit" to the suffix table (SI base units only); say so.
+      // Any other unit reads as "no unit" to the suffix table (SI base units only).
       throw InputError(fmt::format("{}: column '{}' carries no unit suffix Rampart reads; allowed: t_s, F_total_N, F_cell<k>_N "
                                    "(forces in N: convert kN records first)",
                                    t.where_header(c), h));

@@ -177,13 +177,9 @@ double scatter_grown_from(const std::vector<ScatterSample>& samples, double nomi
 }
 
 double sensor_noise_sd(const ForceRecord& rec, double t_before_s) {
-  std::vector<double> before;
-  for (std::size_t i = 0; i < rec.t_s.size() && rec.t_s[i] < t_before_s; ++i) before.push_back(rec.total_N[i]);
-  if (before.size() < 8) return 0.0;
-  std::vector<double> d;
-  for (std::size_t i = 1; i < before.size(); ++i) d.push_back(std::abs(before[i] - before[i - 1]));
-  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
-  return 1.4826 * d[d.size() / 2] / std::sqrt(2.0);
+  std::size_t n = 0;
+  while (n < rec.t_s.size() && rec.t_s[n] < t_before_s) ++n;
+  return n < 8 ? 0.0 : first_difference_noise_sd(std::span(rec.total_N).first(n));
 }
 
 QuietStart quiet_start(const ForceRecord& rec, const SummaryOptions& o) {

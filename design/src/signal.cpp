@@ -459,6 +459,12 @@ std::optional<Plateau> plateau(std::span<const double> t_s, std::span<const doub
 // The noise from first differences is the finest-scale Haar wavelet estimate of Donoho &
 // Johnstone (1994, Biometrika 81(3) 425–455): for white noise of deviation σ a difference has
 // deviation √2·σ, and the MAD ignores the few large differences where the flow arrives.
+double first_difference_noise_sd(std::span<const double> x) {
+  std::vector<double> diff(x.size() - 1);
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) diff[i] = x[i + 1] - x[i];
+  return 1.4826 * median_abs_deviation(std::move(diff)) / std::numbers::sqrt2;
+}
+
 ArrivalThreshold arrival_threshold(std::span<const double> before_N, std::span<const double> force_N,
                                    const ArrivalThresholdOptions& options) {
   constexpr const char* what = "arrival threshold";
@@ -482,9 +488,7 @@ ArrivalThreshold arrival_threshold(std::span<const double> before_N, std::span<c
   std::sort(sorted.begin(), sorted.end());
   r.baseline_N = median_of_sorted(sorted);
   if (options.noise == NoiseEstimate::first_difference) {
-    std::vector<double> diff(before_N.size() - 1);
-    for (std::size_t i = 0; i + 1 < before_N.size(); ++i) diff[i] = before_N[i + 1] - before_N[i];
-    r.noise_sd_N = mad_to_sd * median_abs_deviation(std::move(diff)) / std::numbers::sqrt2;
+    r.noise_sd_N = first_difference_noise_sd(before_N);
   } else {
     r.noise_sd_N = mad_to_sd * mad_of_sorted(sorted, r.baseline_N);
   }

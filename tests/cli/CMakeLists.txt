@@ -288,7 +288,7 @@ set_tests_properties(cli:diagnose-delayed-control cli:diagnose-delayed-control-g
 # 5σ instead, and nothing is found (the threshold as stated had the noise "arrive" at 0.08 s and
 # basal friction explain it).
 rampart_cli_test(diagnose-noisy-recording 0
-  "sensor noise 0.030[0-9]* N.*verdict: no-significant-mismatch.*warning: the recording's noise \\(0.030[0-9]* N, s.d.\\) is too large for the arrival threshold of 0.05 N \\(the scenario's\\).* read at 0.15[0-9]* N"
+  "sensor noise 0.03[01][0-9]* N.*verdict: no-significant-mismatch.*warning: the recording's noise \\(0.03[01][0-9]* N, s.d.\\) is too large for the arrival threshold of 0.05 N \\(the scenario's\\).* read at 0.15[0-9]* N"
   ARGS diagnose ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-threshold.toml ${PROJECT_SOURCE_DIR}/tests/cli/recording-tiny-noisy.csv
        --out diag-noisy --threads 2 --quiet --run-cache diag-cache)
 # A control recording whose load cells read 0.02 N high throughout (not tared): the offset read
@@ -384,7 +384,7 @@ rampart_cli_test(diagnose-gate-time-negative 2 "--gate-time -0.1: must be a fini
 rampart_cli_test(diagnose-gap 2 "recording-gap.csv:6:1: a gap of 0.003 s before t_s 0.007" ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-gap.csv)
 rampart_cli_test(diagnose-no-unit 2 "recording-no-unit.csv:1:5: column 'F_total' carries no unit suffix"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-no-unit.csv)
-rampart_cli_test(diagnose-kN 2 "recording-kN.csv:1:5: column 'F_total_kN' carries no unit suffix Rampart reads.*convert kN"
+rampart_cli_test(diagnose-kN 2 "recording-kN.csv:1:5: column 'F_total_kN': forces must be in N; allowed: F_total_N \\(the values times 1000\\)"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-kN.csv)
 rampart_cli_test(diagnose-ms 2 "recording-ms.csv:1:1: column 't_ms': time must be in seconds; allowed: t_s \\(convert the record first\\)"
   ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-ms.csv)

@@ -140,6 +140,10 @@ enum class NoiseEstimate {
                      // (oversampled or already filtered), where differences underestimate it
 };
 
+// σ of white noise from a record's first differences, NoiseEstimate::first_difference (the
+// estimator arrival_threshold and the diagnosis's sensor noise share); x needs ≥ 2 samples.
+double first_difference_noise_sd(std::span<const double> x);
+
 struct ArrivalThresholdOptions {
   double noise_multiple = 5.0;  // k: normal noise exceeds 5σ once in ~3.5 million samples
   double peak_fraction = 0.05;  // of the smoothed peak above the baseline
