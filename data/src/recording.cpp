@@ -91,7 +91,7 @@ Recording read_recording(const RecordingFiles& files, int expected_cells, double
     if (!design::scaling_for_column(h)) {
       // Any other unit reads as "no unit" to the suffix table (SI base units only).
       throw InputError(fmt::format("{}: column '{}' carries no unit suffix Rampart reads; allowed: t_s, F_total_N, F_cell<k>_N "
-                                   "(forces in N: convert kN records first)",
+                                   "(forces in N, time in s: convert the record first)",
                                    t.where_header(c), h));
     }
     if (h == "F_total_N") {

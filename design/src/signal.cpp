@@ -14,6 +14,8 @@ namespace rampart::design {
 
 namespace {
 
+constexpr double mad_to_sd = 1.4826;  // 1/Φ⁻¹(3/4): a normal deviate's MAD in σ
+
 // Neumaier's compensated sum: a running sum that adds and removes 10⁵ samples would otherwise
 // drift by ~n·ε·|values|, visible when a large offset carries a small signal.
 class CompensatedSum {
@@ -259,7 +261,6 @@ OutlierCleaning remove_outliers_mad(std::span<const double> values, std::size_t 
   require_series(values, what);
   require_window(window_samples, what);
   require_positive(n_mad, what, "n_mad", "");
-  constexpr double mad_to_sd = 1.4826;  // 1/Φ⁻¹(3/4)
   const std::size_t n = values.size();
   OutlierCleaning out{{values.begin(), values.end()}, {}};
   std::vector<double> sorted;
@@ -462,7 +463,7 @@ std::optional<Plateau> plateau(std::span<const double> t_s, std::span<const doub
 double first_difference_noise_sd(std::span<const double> x) {
   std::vector<double> diff(x.size() - 1);
   for (std::size_t i = 0; i + 1 < x.size(); ++i) diff[i] = x[i + 1] - x[i];
-  return 1.4826 * median_abs_deviation(std::move(diff)) / std::numbers::sqrt2;
+  return mad_to_sd * median_abs_deviation(std::move(diff)) / std::numbers::sqrt2;
 }
 
 ArrivalThreshold arrival_threshold(std::span<const double> before_N, std::span<const double> force_N,
@@ -482,7 +483,6 @@ ArrivalThreshold arrival_threshold(std::span<const double> before_N, std::span<c
     throw InputError(fmt::format("{}: peak fraction {}; allowed: 0 to 1", what, format_value(options.peak_fraction)));
   }
   require_window(options.peak_smoothing_samples, what);
-  constexpr double mad_to_sd = 1.4826;
   ArrivalThreshold r;
   std::vector<double> sorted(before_N.begin(), before_N.end());
   std::sort(sorted.begin(), sorted.end());

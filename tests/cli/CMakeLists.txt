@@ -288,7 +288,7 @@ set_tests_properties(cli:diagnose-delayed-control cli:diagnose-delayed-control-g
 # 5σ instead, and nothing is found (the threshold as stated had the noise "arrive" at 0.08 s and
 # basal friction explain it).
 rampart_cli_test(diagnose-noisy-recording 0
-  "sensor noise 0.03[01][0-9]* N.*verdict: no-significant-mismatch.*warning: the recording's noise \\(0.03[01][0-9]* N, s.d.\\) is too large for the arrival threshold of 0.05 N \\(the scenario's\\).* read at 0.15[0-9]* N"
+  "sensor noise 0.031[0-9]* N.*verdict: no-significant-mismatch.*warning: the recording's noise \\(0.031[0-9]* N, s.d.\\) is too large for the arrival threshold of 0.05 N \\(the scenario's\\).* read at 0.15[0-9]* N"
   ARGS diagnose ${PROJECT_SOURCE_DIR}/tests/data/scenarios/tiny-threshold.toml ${PROJECT_SOURCE_DIR}/tests/cli/recording-tiny-noisy.csv
        --out diag-noisy --threads 2 --quiet --run-cache diag-cache)
 # A control recording whose load cells read 0.02 N high throughout (not tared): the offset read
