@@ -489,7 +489,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                          "load cells' zero offset and taken off (each cell its own)",
                                          offset_N));
     }
-    const auto quiet = design::quiet_start(rec.force, fo.summary);
+    const auto quiet = design::quiet_start(rec.force, fo.summary);  // again: the tare moves the crossing
     const double noise_N = design::sensor_noise_sd(rec.force, quiet.until_s);
     const double well_above_N = design::ArrivalThresholdOptions{}.noise_multiple * noise_N;
     if (quiet.threshold_N > 0.0 && well_above_N > quiet.threshold_N) {

@@ -176,9 +176,17 @@ double scatter_grown_from(const std::vector<ScatterSample>& samples, double nomi
   return std::sqrt(base_sd * base_sd + grown);
 }
 
+namespace {
+
+// How many of the record's samples lie before t_s (its times increase strictly).
+std::size_t samples_before(const ForceRecord& rec, double t_s) {
+  return static_cast<std::size_t>(std::lower_bound(rec.t_s.begin(), rec.t_s.end(), t_s) - rec.t_s.begin());
+}
+
+}  // namespace
+
 double sensor_noise_sd(const ForceRecord& rec, double t_before_s) {
-  std::size_t n = 0;
-  while (n < rec.t_s.size() && rec.t_s[n] < t_before_s) ++n;
+  const std::size_t n = samples_before(rec, t_before_s);
   return n < 8 ? 0.0 : first_difference_noise_sd(std::span(rec.total_N).first(n));
 }
 
@@ -194,13 +202,12 @@ QuietStart quiet_start(const ForceRecord& rec, const SummaryOptions& o) {
 }
 
 double remove_zero_offset(ForceRecord& rec, double t_before_s) {
-  std::size_t n = 0;
-  while (n < rec.t_s.size() && rec.t_s[n] < t_before_s) ++n;
+  const std::size_t n = samples_before(rec, t_before_s);
   if (n < 8) return 0.0;
   const auto offset_of = [&](const std::vector<double>& x) {
-    const auto quiet = arrival_threshold(std::span(x).first(n), x, ArrivalThresholdOptions{});  // its median and noise
-    const double se = 1.2533 * quiet.noise_sd_N / std::sqrt(static_cast<double>(n));
-    return std::abs(quiet.baseline_N) > 5.0 * se ? quiet.baseline_N : 0.0;  // 5: a false tare once in ~2 million channels
+    const auto quiet = std::span(x).first(n);
+    const double baseline_N = median(quiet), se = 1.2533 * first_difference_noise_sd(quiet) / std::sqrt(static_cast<double>(n));
+    return std::abs(baseline_N) > 5.0 * se ? baseline_N : 0.0;  // 5: a false tare once in ~2 million channels
   };
   const double total = offset_of(rec.total_N);
   for (double& v : rec.total_N) v -= total;
