@@ -653,7 +653,17 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     if (d.significant) significant.push_back(&d);
   }
   std::sort(significant.begin(), significant.end(), [](auto* a, auto* b) { return std::abs(a->z) > std::abs(b->z); });
+  // Every χ² a point was scored with (chi2_at), split into its terms: a candidate's confirmed χ²
+  // is reported with the split that gave it, so that a reader sees which features or which part
+  // of the force history decided between candidates.
+  std::vector<Chi2Terms> scored;
   const auto finish = [&] {
+    for (auto& c : out.candidates) {
+      if (!c.confirmed_chi2 || !c.confirmed_value) continue;
+      for (const auto& t : scored) {
+        if (t.value == *c.confirmed_value && t.total == *c.confirmed_chi2) c.confirmed_chi2_terms = t;
+      }
+    }
     for (const auto& r : run.reruns) out.notes.push_back("unstable run: " + r);
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
@@ -825,12 +835,17 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   const auto chi2_against = [&](const std::vector<double>& target_features, const std::vector<double>& target_N,
                                 const std::vector<double>& means, const std::vector<double>& series, double k,
                                 const std::vector<double>& own_sd, std::size_t left_out, double* variance = nullptr,
-                                const MeanNoise* mean_noise = nullptr) {
+                                const MeanNoise* mean_noise = nullptr, Chi2Terms* terms = nullptr) {
     double s = 0.0, var = 0.0;
     const auto add = [&](double term, double q) {
       s += term;
       var += 4.0 * std::max(0.0, term - q) * q + 2.0 * q * q;
     };
+    if (terms) {
+      *terms = {};
+      terms->feature.assign(means.size(), nan);
+      terms->window_s = o.window_s;
+    }
     for (std::size_t i = 0; i < means.size(); ++i) {
       if (i == left_out || !std::isfinite(out.before[i].z) || !std::isfinite(means[i]) || !std::isfinite(target_features[i])) continue;
       const double sd = sd_for(i, own_sd);
@@ -839,8 +854,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       const double v = variance_at(sd);
       double sm = sd;  // the scatter of the seeds behind the mean
       if (mean_noise && i < mean_noise->feature_sd.size() && std::isfinite(mean_noise->feature_sd[i])) sm = std::max(sd, mean_noise->feature_sd[i]);
-      add((target_features[i] - means[i]) * (target_features[i] - means[i]) / v, sm * sm / k / v);
-      if (!scatter_free[i] && sd > sd_f[i]) s += std::log(v / variance_at(sd_f[i]));
+      const double term = (target_features[i] - means[i]) * (target_features[i] - means[i]) / v;
+      add(term, sm * sm / k / v);
+      const double penalty = !scatter_free[i] && sd > sd_f[i] ? std::log(v / variance_at(sd_f[i])) : 0.0;
+      s += penalty;
+      if (terms) terms->feature[i] = term, terms->scatter_penalty += penalty;
     }
     if (left_out != means.size()) {
       std::vector<double> r2(windows, 0.0), b2(windows, 0.0), m2(windows, 0.0);
@@ -852,9 +870,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         m2[w] += (mean_noise && t < mean_noise->var_t.size() ? std::max(var_t[t], mean_noise->var_t[t]) : var_t[t]) / k;
       }
       for (std::size_t w = 0; w < windows; ++w) {
-        if (b2[w] > 0.0) add(r2[w] / b2[w], m2[w] / b2[w]);
+        if (!(b2[w] > 0.0)) continue;
+        add(r2[w] / b2[w], m2[w] / b2[w]);
+        if (terms) terms->history_window.push_back(r2[w] / b2[w]), terms->history += r2[w] / b2[w];
       }
     }
+    if (terms) terms->total = s;
     if (variance) *variance = var;
     return s;
   };
@@ -868,8 +889,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // A value the engine could not run on every seed (Point::failed) explains nothing.
   const auto chi2_at = [&](const Point& p, std::vector<double> own_sd) {
     if (!p.failed.empty()) return std::numeric_limits<double>::infinity();
-    return chi2_without({p.p, column_means(p.features), design::mean_series(p.totals), static_cast<double>(p.features.size()), std::move(own_sd)},
-                        none_left_out);
+    Chi2Terms terms;
+    const double chi2 = chi2_against(rec_values, out.recording_N, column_means(p.features), design::mean_series(p.totals),
+                                     static_cast<double>(p.features.size()), own_sd, none_left_out, nullptr, nullptr, &terms);
+    terms.value = p.p, terms.seeds = static_cast<int>(p.features.size());
+    scored.push_back(std::move(terms));
+    return chi2;
   };
   out.chi2_nominal = chi2_at(Point{0.0, ens.features, ens.totals}, {});
 

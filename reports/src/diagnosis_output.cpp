@@ -76,6 +76,22 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
                                 {"significant_after", h.significant_after}}},
                    {"windows", windows},
                    {"features", deviations_json(r.before)}};
+  // A confirmed χ²'s terms, the features by name (those compared), so that a reader can see what
+  // decided between candidates.
+  const auto terms_json = [&](const std::optional<data::Chi2Terms>& t) {
+    if (!t) return ordered_json(nullptr);
+    ordered_json features = ordered_json::object(), history = ordered_json::array();
+    for (std::size_t i = 0; i < std::min(t->feature.size(), r.before.size()); ++i) {
+      if (std::isfinite(t->feature[i])) features[r.before[i].name] = json_number(t->feature[i]);
+    }
+    for (double x : t->history_window) history.push_back(json_number(x));
+    return ordered_json{{"total", json_number(t->total)},
+                        {"features", features},
+                        {"scatter_penalty", json_number(t->scatter_penalty)},
+                        {"force_history", json_number(t->history)},
+                        {"force_history_window_s", json_number(t->window_s)},
+                        {"force_history_windows", history}};
+  };
   ordered_json cands = ordered_json::array();
   for (const auto& c : r.candidates) {
     ordered_json sz = ordered_json::array();
@@ -99,6 +115,7 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
                      {"confirmed_chi2", c.confirmed_chi2 ? json_number(*c.confirmed_chi2) : ordered_json(nullptr)},
                      {"confirmed_chi2_sd", c.confirmed_chi2_sd ? json_number(*c.confirmed_chi2_sd) : ordered_json(nullptr)},
                      {"confirmed_seeds", c.confirmed_seeds},
+                     {"confirmed_chi2_terms", terms_json(c.confirmed_chi2_terms)},
                      {"signature_z", sz},
                      {"signature_seeds", c.signature_seeds}});
   }

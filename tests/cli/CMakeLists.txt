@@ -259,6 +259,11 @@ add_test(NAME cli:diagnose-undecided-after-named
   COMMAND ${CMAKE_COMMAND} -DFILE=diag-rolling/diagnosis.json -P ${CMAKE_CURRENT_SOURCE_DIR}/check-undecided-after.cmake
   WORKING_DIRECTORY ${work})
 set_tests_properties(cli:diagnose-undecided-after-named PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+# Each confirmed candidate's χ² comes with its terms (features, scatter penalty, force history).
+add_test(NAME cli:diagnose-chi2-terms
+  COMMAND ${CMAKE_COMMAND} -DFILE=diag-rolling/diagnosis.json -P ${CMAKE_CURRENT_SOURCE_DIR}/check-chi2-terms.cmake
+  WORKING_DIRECTORY ${work})
+set_tests_properties(cli:diagnose-chi2-terms PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
 # The control shares the run cache: its ensemble is the concealed case's (same scenario, seeds 1–5).
 rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT diag-control/diagnosis.json
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)

@@ -64,6 +64,20 @@ struct DiagnosisOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
+// The terms of a misfit χ² (the confirmation's and the fit's, chi2_against in diagnosis_run.cpp)
+// of a parameter value run with `seeds` seeds: what each compared feature, the scatter penalty
+// and each window of the force history contribute. The terms sum to `total`.
+struct Chi2Terms {
+  double value = 0.0;
+  int seeds = 0;
+  double total = 0.0;
+  std::vector<double> feature;          // per compared feature (DiagnosisResult::before's order); NaN: not compared
+  double scatter_penalty = 0.0;         // Σ ln(v / v_ensemble) of the features the value makes scatter more
+  double history = 0.0;                 // the force history's windows, summed
+  std::vector<double> history_window;   // each window's r²/b², the first from 0 to window_s
+  double window_s = 0.0;
+};
+
 struct CandidateResult {
   std::string mechanism, parameter, unit;
   std::string model;                 // the sub-model that stood for the mechanism (its description)
@@ -77,6 +91,7 @@ struct CandidateResult {
   // against the recording by the fit's χ² (features and force windows); unset when not confirmed.
   std::optional<double> confirmed_value, confirmed_chi2;
   std::optional<double> confirmed_chi2_sd;  // its noise from the seeds' scatter behind the means
+  std::optional<Chi2Terms> confirmed_chi2_terms;  // the split of confirmed_chi2
   int confirmed_seeds = 0;
   int rank = 0;
 };
