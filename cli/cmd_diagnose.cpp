@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -112,23 +111,11 @@ int run_diagnose(const DiagnoseOptions& o) {
   std::printf("%s vs %s: %d runs (%d reused), %.0f s; sensor noise %.3g N, time shift %+.3f s\n%s", sc.name.c_str(), o.recording.c_str(), r.runs, r.runs_reused,
               r.wall_s, r.noise_sd_N, r.time_shift_s, t.str().c_str());
   if (!r.candidates.empty()) {
-    // The confirmed χ²'s three largest terms: what decided between the candidates.
-    const auto largest_terms = [&](const data::CandidateResult& x) {
-      if (!x.confirmed_chi2_terms) return std::string("-");
-      const auto& t = *x.confirmed_chi2_terms;
-      std::vector<std::pair<double, std::string>> parts{{t.history, "force history"}, {t.scatter_penalty, "scatter penalty"}};
-      for (std::size_t i = 0; i < std::min(t.feature.size(), r.before.size()); ++i) {
-        if (std::isfinite(t.feature[i])) parts.emplace_back(t.feature[i], r.before[i].name);
-      }
-      std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-      std::vector<std::string> shown;
-      for (std::size_t i = 0; i < std::min<std::size_t>(3, parts.size()); ++i) shown.push_back(fmt::format("{} {:.3g}", parts[i].second, parts[i].first));
-      return fmt::format("{}", fmt::join(shown, ", "));
-    };
     reports::TextTable c({"rank", "mechanism", "estimate", "delta_chi2", "chi2 confirmed", "its largest terms"});
     for (const auto& x : r.candidates) {
       c.row({std::to_string(x.rank), x.mechanism, fmt::format("{} = {}", x.parameter, reports::num(x.parameter_estimate)),
-             reports::num(x.delta_chi2), x.confirmed_chi2 ? reports::num(*x.confirmed_chi2) : "-", largest_terms(x)});
+             reports::num(x.delta_chi2), x.confirmed_chi2 ? reports::num(*x.confirmed_chi2) : "-",
+             x.confirmed_chi2_terms ? reports::largest_chi2_terms(reports::named_chi2_terms(*x.confirmed_chi2_terms, r.before)) : "-"});
     }
     std::printf("chi2 of the scenario as it is (fit measure): %s\n", reports::num(r.chi2_nominal).c_str());
     std::printf("%s", c.str().c_str());

@@ -12,6 +12,7 @@
 #include <rampart/design/alpha_laws.h>
 #include <rampart/design/similitude.h>
 #include <rampart/engine/error.h>
+#include <rampart/reports/diagnosis_output.h>
 #include <rampart/reports/text_table.h>
 
 namespace rampart::reports {
@@ -915,6 +916,19 @@ ReportOutput diagnosis_report(const json& j, const std::filesystem::path& result
                                                  "doing nothing. χ² run: the best candidates re-run at their estimates (the scenario as "
                                                  "it is: {}); they are ranked by it",
                                                  j.contains("chi2_nominal") && j["chi2_nominal"].is_number() ? num(g(j, "chi2_nominal")) : "—")));
+  // What decided between the confirmed candidates: their χ²'s largest terms.
+  std::vector<std::string> decided;
+  for (const auto& c : j["candidates"]) {
+    if (!c.contains("confirmed_chi2_terms") || !c["confirmed_chi2_terms"].is_object()) continue;
+    const auto& t = c["confirmed_chi2_terms"];
+    std::vector<std::pair<std::string, double>> terms{{"force history", g(t, "force_history")}, {"scatter penalty", g(t, "scatter_penalty")}};
+    for (const auto& [name, v] : t["features"].items()) {
+      if (v.is_number()) terms.emplace_back(name, v.get<double>());
+    }
+    decided.push_back(fmt::format("{} at {}: χ² {}, its largest terms {}", c.value("mechanism", std::string()), num(g(c, "confirmed_value")),
+                                  num(g(c, "confirmed_chi2")), largest_chi2_terms(terms)));
+  }
+  if (!decided.empty()) d.blocks.push_back(bullets(decided));
   if (j["selected"].is_object()) {
     Table st;
     st.header = {"evaluated value", "χ² (features and windows)", "RMSE (N)", "seeds"};

@@ -1,6 +1,10 @@
 #include <rampart/reports/diagnosis_output.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <rampart/data/atomic_file.h>
 #include <rampart/engine/error.h>
 
@@ -198,6 +202,22 @@ ordered_json write_diagnosis_outputs(const std::filesystem::path& dir, const dat
   j["files"].push_back("diagnosis-candidates.csv");
   data::write_file_atomically(dir / "diagnosis.json", j.dump(1) + "\n");
   return j;
+}
+
+std::string largest_chi2_terms(std::vector<std::pair<std::string, double>> terms, std::size_t count) {
+  std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::vector<std::string> shown;
+  for (std::size_t i = 0; i < std::min(count, terms.size()); ++i) shown.push_back(fmt::format("{} {:.3g}", terms[i].first, terms[i].second));
+  return shown.empty() ? std::string("-") : fmt::format("{}", fmt::join(shown, ", "));
+}
+
+std::vector<std::pair<std::string, double>> named_chi2_terms(const data::Chi2Terms& terms,
+                                                             const std::vector<design::FeatureDeviation>& before) {
+  std::vector<std::pair<std::string, double>> out{{"force history", terms.history}, {"scatter penalty", terms.scatter_penalty}};
+  for (std::size_t i = 0; i < std::min(terms.feature.size(), before.size()); ++i) {
+    if (std::isfinite(terms.feature[i])) out.emplace_back(before[i].name, terms.feature[i]);
+  }
+  return out;
 }
 
 }  // namespace rampart::reports

@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <rampart/data/scenario_run.h>
 #include <rampart/design/hand_check.h>
 #include <rampart/reports/design_report.h>
+#include <rampart/reports/diagnosis_output.h>
 #include <rampart/reports/hand_check_output.h>
 #include <rampart/reports/simulation_output.h>
 
@@ -134,4 +136,17 @@ TEST_CASE("a plot as PNG for quick looks") {
   png.read(sig, 8);
   CHECK(std::string(sig + 1, 3) == "PNG");
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a confirmed χ²'s largest terms, largest first, for the diagnosis table and report") {
+  data::Chi2Terms t;
+  t.feature = {0.3, std::nan(""), 9.83, 4.1};
+  t.scatter_penalty = 9.86, t.history = 20.5;
+  std::vector<design::FeatureDeviation> before(4);
+  before[0].name = "t_arrival_s", before[1].name = "t_rise_s", before[2].name = "t_probe_stop_s", before[3].name = "h_deposit_m";
+  const auto named = reports::named_chi2_terms(t, before);
+  CHECK(named.size() == 5);  // the feature not compared (NaN) is left out
+  CHECK(reports::largest_chi2_terms(named) == "force history 20.5, scatter penalty 9.86, t_probe_stop_s 9.83");
+  CHECK(reports::largest_chi2_terms(named, 1) == "force history 20.5");
+  CHECK(reports::largest_chi2_terms({}) == "-");
 }
