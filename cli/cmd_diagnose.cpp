@@ -115,7 +115,7 @@ int run_diagnose(const DiagnoseOptions& o) {
     for (const auto& x : r.candidates) {
       c.row({std::to_string(x.rank), x.mechanism, fmt::format("{} = {}", x.parameter, reports::num(x.parameter_estimate)),
              reports::num(x.delta_chi2), x.confirmed_chi2 ? reports::num(*x.confirmed_chi2) : "-",
-             x.confirmed_chi2_terms ? reports::largest_chi2_terms(reports::named_chi2_terms(*x.confirmed_chi2_terms, r.before)) : "-"});
+             x.confirmed_chi2_terms ? reports::largest_chi2_terms(data::named_chi2_terms(*x.confirmed_chi2_terms, r.before)) : "-"});
     }
     std::printf("chi2 of the scenario as it is (fit measure): %s\n", reports::num(r.chi2_nominal).c_str());
     std::printf("%s", c.str().c_str());

@@ -1,6 +1,7 @@
 #include <rampart/data/diagnosis_run.h>
 
 #include <algorithm>
+#include <tuple>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -378,6 +379,14 @@ std::string signed_percent(double observed, double predicted) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, double>> named_chi2_terms(const Chi2Terms& terms, const std::vector<design::FeatureDeviation>& before) {
+  std::vector<std::pair<std::string, double>> out{{"force history", terms.history}, {"scatter penalty", terms.scatter_penalty}};
+  for (std::size_t i = 0; i < std::min(terms.feature.size(), before.size()); ++i) {
+    if (std::isfinite(terms.feature[i])) out.emplace_back(before[i].name, terms.feature[i]);
+  }
+  return out;
+}
+
 DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRunner& runner, const DiagnosisOptions& o_in) {
   DiagnosisOptions o = o_in;
   // Quick keeps the ensemble: with 3 seeds the Student-t band is ~19σ wide and hides most
@@ -657,13 +666,16 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // is reported with the split that gave it, so that a reader sees which features or which part
   // of the force history decided between candidates.
   std::vector<Chi2Terms> scored;
-  const auto finish = [&] {
-    for (auto& c : out.candidates) {
-      if (!c.confirmed_chi2 || !c.confirmed_value) continue;
-      for (const auto& t : scored) {
-        if (t.value == *c.confirmed_value && t.total == *c.confirmed_chi2) c.confirmed_chi2_terms = t;
-      }
+  const auto terms_of = [&](const CandidateResult& c) -> std::optional<Chi2Terms> {
+    std::optional<Chi2Terms> found;
+    if (!c.confirmed_chi2 || !c.confirmed_value) return found;
+    for (const auto& t : scored) {
+      if (t.value == *c.confirmed_value && t.total == *c.confirmed_chi2) found = t;
     }
+    return found;
+  };
+  const auto finish = [&] {
+    for (auto& c : out.candidates) c.confirmed_chi2_terms = terms_of(c);
     for (const auto& r : run.reruns) out.notes.push_back("unstable run: " + r);
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
@@ -1994,6 +2006,26 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // the best one's, or within 2 s.d. of the difference where the seeds' noise is larger: the
   // recording does not tell them from the one fitted.
   std::vector<std::string> rivals;
+  // Where a rival's confirmed χ² exceeds the best one's most, term by term (Chi2Terms, by name;
+  // a difference of 1 or less is none): what a test would have to measure better to tell them
+  // apart.
+  const auto differs_most = [&](const CandidateResult& rival, const CandidateResult& lead) {
+    const auto a = terms_of(rival), b = terms_of(lead);
+    if (!a || !b || &rival == &lead) return std::string();
+    const auto term_a = named_chi2_terms(*a, out.before), term_b = named_chi2_terms(*b, out.before);
+    std::vector<std::tuple<double, std::string, double, double>> worse;
+    for (const auto& [name, value] : term_a) {
+      const auto other = std::find_if(term_b.begin(), term_b.end(), [&](const auto& t) { return t.first == name; });
+      if (other == term_b.end()) continue;
+      if (value - other->second > 1.0) worse.emplace_back(value - other->second, name, value, other->second);
+    }
+    std::sort(worse.begin(), worse.end(), [](const auto& x, const auto& y) { return std::get<0>(x) > std::get<0>(y); });
+    std::vector<std::string> parts;
+    for (std::size_t i = 0; i < std::min<std::size_t>(2, worse.size()); ++i) {
+      parts.push_back(fmt::format("{} {:.3g} against {:.3g}", std::get<1>(worse[i]), std::get<2>(worse[i]), std::get<3>(worse[i])));
+    }
+    return parts.empty() ? std::string() : fmt::format("; worse than {} on {}", lead.mechanism, fmt::join(parts, " and "));
+  };
   {
     const CandidateResult* best_confirmed = nullptr;
     for (const auto& c : out.candidates) {
@@ -2003,7 +2035,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (!c.confirmed_chi2 || c.mechanism == best.name) continue;
       if (design::chi2_within_noise(*best_confirmed->confirmed_chi2, best_confirmed->confirmed_chi2_sd.value_or(0.0), *c.confirmed_chi2,
                                     c.confirmed_chi2_sd.value_or(0.0), 9.0)) {
-        rivals.push_back(fmt::format("{} (confirmed χ² {:.3g})", c.mechanism, *c.confirmed_chi2));
+        rivals.push_back(fmt::format("{} (confirmed χ² {:.3g}{})", c.mechanism, *c.confirmed_chi2, differs_most(c, *best_confirmed)));
         out.rivals.push_back(c.mechanism);
       }
     }

@@ -211,13 +211,4 @@ std::string largest_chi2_terms(std::vector<std::pair<std::string, double>> terms
   return shown.empty() ? std::string("-") : fmt::format("{}", fmt::join(shown, ", "));
 }
 
-std::vector<std::pair<std::string, double>> named_chi2_terms(const data::Chi2Terms& terms,
-                                                             const std::vector<design::FeatureDeviation>& before) {
-  std::vector<std::pair<std::string, double>> out{{"force history", terms.history}, {"scatter penalty", terms.scatter_penalty}};
-  for (std::size_t i = 0; i < std::min(terms.feature.size(), before.size()); ++i) {
-    if (std::isfinite(terms.feature[i])) out.emplace_back(before[i].name, terms.feature[i]);
-  }
-  return out;
-}
-
 }  // namespace rampart::reports

@@ -246,9 +246,11 @@ rampart_cli_test(diagnose-concealed-left-out 0 "verdict: unexplained" PRESENT di
        --mechanisms sidewall_friction,air_drag,particle_friction,basal_friction,restitution,cohesion,polydispersity
        --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-concealed-left-out PROPERTIES DEPENDS cli:diagnose-concealed-rolling FIXTURES_REQUIRED diag_recordings)
-# The rivals the summary's caution names are in the JSON as a list of mechanism names too.
+# The rivals the summary's caution names are in the JSON as a list of mechanism names too, each
+# with the terms of its χ² where it is worse than the best (what a test would have to measure
+# better to tell them apart).
 rampart_file_test(diagnose-rivals-listed diag-no-rolling/diagnosis.json
-  "Caution: [a-z_]+ \\(confirmed .*\"rivals\": \\[[^]]*\"[a-z_]+\"" DEPENDS diagnose-concealed-left-out)
+  "Caution: [a-z_]+ \\(confirmed χ² [0-9.e+]+; worse than [a-z_]+ on [a-zA-Z_ ]+ [0-9.e+]+ against [0-9.e+]+.*\"rivals\": \\[[^]]*\"[a-z_]+\"" DEPENDS diagnose-concealed-left-out)
 # A name's other sub-model, screened within the noise, is confirmed too and stands for the name
 # where it fits better (the tiny flume's concealed rolling resistance is cdt; epsd2 screens first).
 rampart_file_test(diagnose-sub-model-confirmed diag-rolling/diagnosis.json

@@ -144,7 +144,7 @@ TEST_CASE("a confirmed χ²'s largest terms, largest first, for the diagnosis ta
   t.scatter_penalty = 9.86, t.history = 20.5;
   std::vector<design::FeatureDeviation> before(4);
   before[0].name = "t_arrival_s", before[1].name = "t_rise_s", before[2].name = "t_probe_stop_s", before[3].name = "h_deposit_m";
-  const auto named = reports::named_chi2_terms(t, before);
+  const auto named = data::named_chi2_terms(t, before);
   CHECK(named.size() == 5);  // the feature not compared (NaN) is left out
   CHECK(reports::largest_chi2_terms(named) == "force history 20.5, scatter penalty 9.86, t_probe_stop_s 9.83");
   CHECK(reports::largest_chi2_terms(named, 1) == "force history 20.5");

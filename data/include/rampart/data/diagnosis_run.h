@@ -78,6 +78,10 @@ struct Chi2Terms {
   double window_s = 0.0;
 };
 
+// A Chi2Terms by name: the force history, the scatter penalty, then each compared feature (by
+// `before`'s names; those not compared left out), in that order for any two terms of one diagnosis.
+std::vector<std::pair<std::string, double>> named_chi2_terms(const Chi2Terms& terms, const std::vector<design::FeatureDeviation>& before);
+
 struct CandidateResult {
   std::string mechanism, parameter, unit;
   std::string model;                 // the sub-model that stood for the mechanism (its description)

@@ -17,14 +17,10 @@ namespace rampart::reports {
 nlohmann::ordered_json diagnosis_json(const data::DiagnosisResult& result, const Provenance& provenance,
                                       const data::RecordingFiles& recording);
 
-// The largest terms of a confirmed χ² (data::Chi2Terms, or its JSON), largest first, as
+// The largest terms of a confirmed χ² (data::named_chi2_terms, or its JSON), largest first, as
 // "force history 20.5, t_probe_stop_s 9.83, …": what decided between candidates, for the CLI's
 // table and the report alike.
 std::string largest_chi2_terms(std::vector<std::pair<std::string, double>> terms, std::size_t count = 3);
-// The terms of a Chi2Terms by name: each compared feature (by `before`'s names), the scatter
-// penalty and the force history.
-std::vector<std::pair<std::string, double>> named_chi2_terms(const data::Chi2Terms& terms,
-                                                             const std::vector<design::FeatureDeviation>& before);
 
 nlohmann::ordered_json write_diagnosis_outputs(const std::filesystem::path& dir, const data::DiagnosisResult& result,
                                                const Provenance& provenance, const data::RecordingFiles& recording);
