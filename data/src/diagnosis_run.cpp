@@ -812,6 +812,24 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
     return sd;
   };
+  // The ensemble seeds' window means about their mean: how the noise of a mean's misfit links
+  // from window to window (design::window_seed_stats).
+  design::WindowSeedStats window_seeds;
+  {
+    std::vector<std::vector<double>> seed_means(ens.totals.size(), std::vector<double>(windows, 0.0));
+    std::vector<int> count(windows, 0);
+    for (std::size_t t = 0; t < std::min(n, out.before_mean_N.size()); ++t) {
+      if (window_of[t] >= 0) ++count[static_cast<std::size_t>(window_of[t])];
+    }
+    for (std::size_t s = 0; s < ens.totals.size(); ++s) {
+      for (std::size_t t = 0; t < std::min({n, out.before_mean_N.size(), ens.totals[s].size()}); ++t) {
+        if (window_of[t] < 0) continue;
+        const auto w = static_cast<std::size_t>(window_of[t]);
+        seed_means[s][w] += (ens.totals[s][t] - out.before_mean_N[t]) / count[w];
+      }
+    }
+    window_seeds = design::window_seed_stats(seed_means);
+  }
   std::vector<double> sd_f = sd_of_compared(stats);  // the ensemble's
   // Features the scenario as given leaves without seed scatter — the retained mass, when every
   // grain stays behind the barrier in every run — would be weighed at their resolution floor
@@ -873,19 +891,28 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       if (terms) terms->feature[i] = term, terms->scatter_penalty += penalty;
     }
     if (left_out != means.size()) {
-      std::vector<double> r2(windows, 0.0), b2(windows, 0.0), m2(windows, 0.0);
+      std::vector<double> r2(windows, 0.0), b2(windows, 0.0), m2(windows, 0.0), r1(windows, 0.0);
       for (std::size_t t = 0; t < std::min({n, series.size(), target_N.size()}); ++t) {
         if (window_of[t] < 0) continue;
         const auto w = static_cast<std::size_t>(window_of[t]);
+        r1[w] += target_N[t] - series[t];
         r2[w] += (target_N[t] - series[t]) * (target_N[t] - series[t]);
         b2[w] += var_t[t] * (1.0 + 1.0 / k) + out.noise_sd_N * out.noise_sd_N;
         m2[w] += (mean_noise && t < mean_noise->var_t.size() ? std::max(var_t[t], mean_noise->var_t[t]) : var_t[t]) / k;
       }
+      // The windows' share of the variance: each term's noise 4·(r²/b² − q)·q + 2q² splits into
+      // the part that moves with the mean's offset (signed as the window's residual), linked from
+      // window to window as the ensemble's seeds are (design::chained_noise_variance), and 2q².
+      std::vector<double> linked(windows, 0.0), own(windows, 0.0);
       for (std::size_t w = 0; w < windows; ++w) {
         if (!(b2[w] > 0.0)) continue;
-        add(r2[w] / b2[w], m2[w] / b2[w]);
-        if (terms) terms->history_window.push_back(r2[w] / b2[w]), terms->history += r2[w] / b2[w];
+        const double term = r2[w] / b2[w], q = m2[w] / b2[w];
+        s += term;
+        linked[w] = (r1[w] < 0.0 ? -2.0 : 2.0) * std::sqrt(std::max(0.0, term - q) * q);
+        own[w] = 2.0 * q * q;
+        if (terms) terms->history_window.push_back(term), terms->history += term;
       }
+      var += design::chained_noise_variance(linked, window_seeds.rho, own);
     }
     if (terms) terms->total = s;
     if (variance) *variance = var;
@@ -1678,7 +1705,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // values run close together with a seed or two each can give the surrogate a steep, spurious
   // curvature between them (peer-01: 0.2534–0.2549 between runs at 0.25 and 0.257). A parametric
   // bootstrap redraws every evaluation — each feature mean by N(0, s_f²/k), the force history by
-  // one N(0, 1)·√(var_t/k) offset per residual window (the seeds' scatter is correlated in time)
+  // one N(0, 1)·√(var_t/k) offset per residual window (the seeds' scatter is correlated in time,
+  // within a window and from one to the next)
   // — refits, and adds the standard deviation of the refitted values in quadrature to each side.
   // A fixed generator seed keeps the diagnosis deterministic.
   if (!best.discrete && pts.size() >= 2) {
@@ -1695,7 +1723,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
           const double draw = normal(rng);
           if (std::isfinite(e.feature_means[f])) e.feature_means[f] += draw * sd_for(f, e.feature_sd) / std::sqrt(e.seeds);
         }
-        for (auto& x : z) x = normal(rng);
+        // Linked from window to window as the ensemble's seeds are (design::window_seed_stats).
+        for (std::size_t w = 0; w < z.size(); ++w) {
+          const double rho = w > 0 && w < window_seeds.rho.size() ? window_seeds.rho[w] : 0.0;
+          z[w] = (w > 0 ? rho * z[w - 1] : 0.0) + std::sqrt(1.0 - rho * rho) * normal(rng);
+        }
         for (std::size_t t = 0; t < std::min(e.series.size(), n); ++t) {
           if (window_of[t] >= 0) e.series[t] += z[static_cast<std::size_t>(window_of[t])] * std::sqrt(var_t[t] / e.seeds);
         }

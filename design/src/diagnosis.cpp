@@ -663,6 +663,45 @@ std::vector<std::size_t> signature_threshold_features(const std::vector<double>&
   return crossed;
 }
 
+WindowSeedStats window_seed_stats(const std::vector<std::vector<double>>& seed_window_means) {
+  WindowSeedStats out;
+  const std::size_t k = seed_window_means.size();
+  std::size_t windows = k ? seed_window_means[0].size() : 0;
+  for (const auto& s : seed_window_means) windows = std::min(windows, s.size());
+  out.var_of_mean.assign(windows, 0.0);
+  out.rho.assign(windows, 0.0);
+  if (k < 2) return out;
+  std::vector<double> mean(windows, 0.0);
+  for (const auto& s : seed_window_means) {
+    for (std::size_t w = 0; w < windows; ++w) mean[w] += s[w] / static_cast<double>(k);
+  }
+  for (std::size_t w = 0; w < windows; ++w) {
+    double v = 0.0, c = 0.0, v_before = 0.0;
+    for (const auto& s : seed_window_means) {
+      const double d = s[w] - mean[w];
+      v += d * d;
+      if (w > 0) c += d * (s[w - 1] - mean[w - 1]), v_before += (s[w - 1] - mean[w - 1]) * (s[w - 1] - mean[w - 1]);
+    }
+    out.var_of_mean[w] = v / static_cast<double>(k - 1);
+    if (w == 0 || k < 4 || !(v > 0.0) || !(v_before > 0.0)) continue;
+    const double r = std::clamp(c / std::sqrt(v * v_before), -0.999999, 0.999999);
+    const double lowered = std::tanh(std::atanh(r) - 1.0 / std::sqrt(static_cast<double>(k) - 3.0));
+    out.rho[w] = std::clamp(lowered, 0.0, 0.98);
+  }
+  return out;
+}
+
+double chained_noise_variance(const std::vector<double>& linked_sd, const std::vector<double>& rho, const std::vector<double>& own_variance) {
+  double var = 0.0, carried = 0.0;  // carried: Σ_{v<w} ρ_vw·l_v
+  for (std::size_t w = 0; w < linked_sd.size(); ++w) {
+    const double link = w > 0 && w < rho.size() ? rho[w] : 0.0;
+    carried = w > 0 ? link * (carried + linked_sd[w - 1]) : 0.0;
+    var += linked_sd[w] * linked_sd[w] + 2.0 * linked_sd[w] * carried;
+    if (w < own_variance.size()) var += own_variance[w];
+  }
+  return var;
+}
+
 FitVerdict fit_verdict(const FitVerdictInput& in) {
   FitVerdict v;
   v.history_improved = !in.history_at_floor && in.improvement && *in.improvement >= 0.5 &&

@@ -630,3 +630,36 @@ TEST_CASE("remove_zero_offset: a load cell's zero drift is taken off each channe
   CHECK(design::remove_zero_offset(short_quiet, 0.005) == 0.0);
   CHECK(short_quiet.total_N == rec.total_N);
 }
+
+TEST_CASE("the history's windows: the seeds' window-to-window link, lowered by one standard error of Fisher's z") {
+  // Five seeds that move together over three windows (ρ = 1 in the sample) and apart in a fourth.
+  const std::vector<std::vector<double>> seeds = {
+      {0.0, 1.0, 1.1, 0.3}, {0.0, -1.0, -1.1, 0.1}, {0.0, 0.5, 0.55, -0.4}, {0.0, -0.5, -0.55, 0.2}, {0.0, 0.0, 0.0, -0.2}};
+  const auto s = design::window_seed_stats(seeds);
+  REQUIRE(s.rho.size() == 4);
+  CHECK(s.var_of_mean[0] == 0.0);
+  CHECK(s.var_of_mean[1] == doctest::Approx(2.5 / 4.0));
+  CHECK(s.rho[0] == 0.0);
+  CHECK(s.rho[1] == 0.0);                    // no scatter in the window before
+  CHECK(s.rho[2] == doctest::Approx(0.98));  // a sample ρ of 1: clipped
+  // Window 3 against 2: the sample ρ about the means, lowered: tanh(atanh ρ − 1/√2).
+  double m2 = 0, m3 = 0;
+  for (const auto& x : seeds) m2 += x[2] / 5, m3 += x[3] / 5;
+  double c = 0, v2 = 0, v3 = 0;
+  for (const auto& x : seeds) c += (x[2] - m2) * (x[3] - m3), v2 += (x[2] - m2) * (x[2] - m2), v3 += (x[3] - m3) * (x[3] - m3);
+  const double r = c / std::sqrt(v2 * v3);
+  CHECK(s.rho[3] == doctest::Approx(std::clamp(std::tanh(std::atanh(r) - 1.0 / std::sqrt(2.0)), 0.0, 0.98)));
+  // Three seeds say nothing about a link.
+  CHECK(design::window_seed_stats({{0.0, 1.0, 1.0}, {0.0, -1.0, -1.0}, {0.0, 0.2, 0.2}}).rho[2] == 0.0);
+}
+
+TEST_CASE("the noise of linked terms adds up: a Markov chain's variance of a sum") {
+  // Unlinked: the variances add (1 + 4 + 9, and 0.5 of their own).
+  CHECK(design::chained_noise_variance({1.0, 2.0, 3.0}, {0.0, 0.0, 0.0}, {0.5}) == doctest::Approx(14.5));
+  // Fully linked, same sign: the s.d.s add, (1 + 2 + 3)² = 36.
+  CHECK(design::chained_noise_variance({1.0, 2.0, 3.0}, {0.0, 1.0, 1.0}, {}) == doctest::Approx(36.0));
+  // Opposite signs cancel: (1 − 2)² = 1.
+  CHECK(design::chained_noise_variance({1.0, -2.0}, {0.0, 1.0}, {}) == doctest::Approx(1.0));
+  // ρ = 0.5 between neighbours, 0.25 across two: 1 + 1 + 1 + 2·(0.5 + 0.5 + 0.25) = 5.5.
+  CHECK(design::chained_noise_variance({1.0, 1.0, 1.0}, {0.0, 0.5, 0.5}, {}) == doctest::Approx(5.5));
+}

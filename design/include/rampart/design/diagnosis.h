@@ -260,6 +260,23 @@ bool signature_needs_replicate(const std::vector<double>& signature_z, const std
 // mismatch.
 double history_deviation_z(double rmse_N, double floor_N, double seed_score_sd_N);
 
+// The seeds' window-to-window link in the force history: from their window means about their
+// mean ([seed][window]), each window's variance of a seed's mean and its correlation with the
+// window before, lowered by one standard error of Fisher's z (tanh(atanh ρ − 1/√(k − 3))) so that
+// a few seeds' chance agreement is not taken for a link, and clipped to [0, 0.98]; 0 with fewer
+// than four seeds, for the first window and where a window has no scatter. Where the seeds move
+// together (the deposit at rest, whose load is one number for the whole plateau) the noise of a
+// mean's misfit adds up window after window instead of averaging out (chained_noise_variance).
+struct WindowSeedStats {
+  std::vector<double> var_of_mean, rho;
+};
+WindowSeedStats window_seed_stats(const std::vector<std::vector<double>>& seed_window_means);
+
+// The variance of a sum of terms whose noise is linked from one term to the next as a first-order
+// Markov chain: Σ_w Σ_v ρ_wv·l_w·l_v + Σ_w i_w, with ρ_wv the product of the links between w and v
+// (rho[w] links w to w − 1), l_w each term's linked noise (s.d., signed) and i_w its own.
+double chained_noise_variance(const std::vector<double>& linked_sd, const std::vector<double>& rho, const std::vector<double>& own_variance);
+
 // Whether a feature is an instant counted from the gate's opening (the arrival, the peak, the
 // probe's stop), which a clock offset or a later release moves and nothing else changes; the
 // durations and amounts stay (a rise time, a peak force).
