@@ -1,7 +1,6 @@
 #include <rampart/data/diagnosis_run.h>
 
 #include <algorithm>
-#include <tuple>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -12,6 +11,7 @@
 #include <optional>
 #include <random>
 #include <span>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
