@@ -380,7 +380,7 @@ std::string signed_percent(double observed, double predicted) {
 }  // namespace
 
 std::vector<std::pair<std::string, double>> named_chi2_terms(const Chi2Terms& terms, const std::vector<design::FeatureDeviation>& before) {
-  std::vector<std::pair<std::string, double>> out{{"force history", terms.history}, {"scatter penalty", terms.scatter_penalty}};
+  std::vector<std::pair<std::string, double>> out{{chi2_history_label, terms.history}, {chi2_penalty_label, terms.scatter_penalty}};
   for (std::size_t i = 0; i < std::min(terms.feature.size(), before.size()); ++i) {
     if (std::isfinite(terms.feature[i])) out.emplace_back(before[i].name, terms.feature[i]);
   }

@@ -921,7 +921,8 @@ ReportOutput diagnosis_report(const json& j, const std::filesystem::path& result
   for (const auto& c : j["candidates"]) {
     if (!c.contains("confirmed_chi2_terms") || !c["confirmed_chi2_terms"].is_object()) continue;
     const auto& t = c["confirmed_chi2_terms"];
-    std::vector<std::pair<std::string, double>> terms{{"force history", g(t, "force_history")}, {"scatter penalty", g(t, "scatter_penalty")}};
+    std::vector<std::pair<std::string, double>> terms{{data::chi2_history_label, g(t, "force_history")},
+                                                      {data::chi2_penalty_label, g(t, "scatter_penalty")}};
     for (const auto& [name, v] : t["features"].items()) {
       if (v.is_number()) terms.emplace_back(name, v.get<double>());
     }

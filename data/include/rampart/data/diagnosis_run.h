@@ -78,8 +78,11 @@ struct Chi2Terms {
   double window_s = 0.0;
 };
 
-// A Chi2Terms by name: the force history, the scatter penalty, then each compared feature (by
-// `before`'s names; those not compared left out), in that order for any two terms of one diagnosis.
+// A Chi2Terms by name: the force history, the scatter penalty (named by the two labels below,
+// which the report reads from diagnosis.json by the same names), then each compared feature (by
+// `before`'s names; those not compared left out).
+inline constexpr const char* chi2_history_label = "force history";
+inline constexpr const char* chi2_penalty_label = "scatter penalty";
 std::vector<std::pair<std::string, double>> named_chi2_terms(const Chi2Terms& terms, const std::vector<design::FeatureDeviation>& before);
 
 struct CandidateResult {
