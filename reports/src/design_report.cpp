@@ -923,8 +923,10 @@ ReportOutput diagnosis_report(const json& j, const std::filesystem::path& result
     const auto& t = c["confirmed_chi2_terms"];
     std::vector<std::pair<std::string, double>> terms{{data::chi2_history_label, g(t, "force_history")},
                                                       {data::chi2_penalty_label, g(t, "scatter_penalty")}};
-    for (const auto& [name, v] : t["features"].items()) {
-      if (v.is_number()) terms.emplace_back(name, v.get<double>());
+    if (t.contains("features") && t["features"].is_object()) {
+      for (const auto& [name, v] : t["features"].items()) {
+        if (v.is_number()) terms.emplace_back(name, v.get<double>());
+      }
     }
     decided.push_back(fmt::format("{} at {}: χ² {}, its largest terms {}", c.value("mechanism", std::string()), num(g(c, "confirmed_value")),
                                   num(g(c, "confirmed_chi2")), largest_chi2_terms(terms)));
