@@ -85,8 +85,8 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
   const auto terms_json = [&](const std::optional<data::Chi2Terms>& t) {
     if (!t) return ordered_json(nullptr);
     ordered_json features = ordered_json::object(), history = ordered_json::array();
-    for (std::size_t i = 0; i < std::min(t->feature.size(), r.before.size()); ++i) {
-      if (std::isfinite(t->feature[i])) features[r.before[i].name] = json_number(t->feature[i]);
+    for (const auto& [name, value] : data::named_chi2_terms(*t, r.before)) {
+      if (name != data::chi2_history_label && name != data::chi2_penalty_label) features[name] = json_number(value);
     }
     for (double x : t->history_window) history.push_back(json_number(x));
     return ordered_json{{"total", json_number(t->total)},
