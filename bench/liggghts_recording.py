@@ -4,7 +4,7 @@
 Runs data/peer/liggghts-in.flume (the deck of data/peer/SCENARIO.md) with the changes asked for,
 then writes what a lab hands over, as the peer recordings are (SCENARIO.md §6):
   NAME.force.csv     t_s,F_total_N,F_cell1_N..F_cell4_N, 1 ms means, 0.05 N of white Gaussian
-                     noise added to every column independently
+                     noise added to every column independently (--noise-sd; 0 writes them as computed)
   NAME.probe.csv     t_s,v_mean_mps,h_flow_m,n_particles every 10 ms, as recorded
   NAME.observed.json deposit height (max z + r over 1.28 <= x < 1.30 m) and retained mass
                      (x < 1.30 m) at t = 2.5 s
@@ -13,7 +13,7 @@ then writes what a lab hands over, as the peer recordings are (SCENARIO.md §6):
   python3 bench/liggghts_recording.py OUT_DIR NAME [--particle-friction MU] [--basal-friction MU]
       [--sidewall-friction MU] [--restitution E] [--cohesion K_J_per_m3] [--rolling-epsd2 MU_R]
       [--rolling-cdt MU_R] [--size-spread W] [--shape dimer [--dimer-distance F]] [--viscous GAMMA_kg_per_s] [--slope DEG] [--packing N]
-      [--noise-seed N] [--np RANKS]
+      [--noise-seed N] [--noise-sd N] [--np RANKS]
 
 --size-spread W inserts five equally numerous diameters d·(1 + W·k/2), k = -2..2 (LIGGGHTS-PUBLIC
 3.8 templates take one constant radius each), by count as the deck does: the count and the mean
@@ -213,6 +213,7 @@ def main():
     p.add_argument("--slope", type=float, help="chute angle in degrees (the deck's is 30)")
     p.add_argument("--packing", type=int, default=0)
     p.add_argument("--noise-seed", type=int, default=1)
+    p.add_argument("--noise-sd", type=float, default=0.05, help="load-cell noise in N (0: none, for ensemble statistics)")
     p.add_argument("--np", type=int, default=1)
     a = p.parse_args()
     if a.size_spread is not None and not 0.0 <= a.size_spread < 1.0:
@@ -221,6 +222,8 @@ def main():
         p.error(f"--slope {a.slope}: the chute angle in degrees; allowed 0 < DEG < 90")
     if not 0.0 < a.dimer_distance <= 2.0:
         p.error(f"--dimer-distance {a.dimer_distance}: the centre distance over the radius; allowed 0 < F <= 2")
+    if not a.noise_sd >= 0.0:
+        p.error(f"--noise-sd {a.noise_sd}: the load-cell noise in N; allowed >= 0")
     if a.viscous is not None and not a.viscous > 0.0:
         p.error(f"--viscous {a.viscous}: a damping coefficient in kg/s; allowed > 0")
     if shutil.which("liggghts") is None:
@@ -250,7 +253,7 @@ def main():
         step, cols = row[0], row[1:6]
         if step <= 0:
             continue
-        noisy = [c + rng.gauss(0.0, 0.05) for c in cols]
+        noisy = [c + rng.gauss(0.0, a.noise_sd) if a.noise_sd > 0.0 else c for c in cols]
         lines.append(f"{step * DT_S:.3f}," + ",".join(f"{v:.5f}" for v in noisy))
     write_atomic(base + ".force.csv", "\n".join(lines) + "\n")
 
@@ -269,7 +272,7 @@ def main():
     retained = sum(q["mass"] for q in atoms if q["x"] < 1.30) / members
     write_atomic(base + ".observed.json", json.dumps({"deposit_height_m": deposit, "retained_mass_kg": retained}, indent=1) + "\n")
     write_atomic(base + ".effect.json", json.dumps({"liggghts": "3.8.0 (Debian)", "changed": effect,
-                                                     "noise_sd_N": 0.05, "noise_seed": a.noise_seed}, indent=1) + "\n")
+                                                     "noise_sd_N": a.noise_sd, "noise_seed": a.noise_seed}, indent=1) + "\n")
     shutil.rmtree(work)
     print(f"{base}: {len(lines) - 1} force rows, {len(plines) - 1} probe rows, deposit {deposit:.4f} m, retained {retained:.4f} kg")
 
