@@ -136,10 +136,11 @@ rampart_cli_test(validation-flume-a-3-seeds 0 "flume-a \\(3 seeds\\): pass.*wrot
 set_tests_properties(cli:validation-flume-a-3-seeds PROPERTIES FIXTURES_REQUIRED flume_a_runs)
 # The rows too long for CI stand in docs/validation/ as their last results; the table regenerated
 # from them must still show each with its measured number — moriguchi-65 as the miss it is
-# (an expected failure, docs/validation-notes.md), not dropped or turned into a pass.
+# (an expected failure, docs/validation-notes.md), not dropped or turned into a pass, and the
+# response rows against LIGGGHTS's ensembles with theirs.
 rampart_cli_test(validation-table-committed-rows 0 "wrote validation-committed.md"
   PRESENT validation-committed.md
-  PRESENT_REGEX "\\| innsbruck-steel-30 \\| F_peak_N \\| \\| \\| not run yet \\|.*\\| moriguchi-65 \\| F_peak_N \\| 470 – 513 \\| inside, or within 10 % \\| 1469 ± 18 \\(3\\) \\| 186.4 % above \\| \\*\\*MISS\\*\\* \\|.*\\| jiang-towhata-L34-H15-a45 \\| F_late_cell_N\\[0\\] per width \\| 190 \\| 25 % \\| 150.2 ± 6.3 \\(3\\) \\| -20.9 % \\| pass \\|"
+  PRESENT_REGEX "\\| flume-a-liggghts-101-107 \\| t_peak_smoothed_s \\| 0.9614 ± 0.01726 \\| 2 σ \\| 0.9904 ± 0.033 \\(10\\) \\| \\+1.68 σ \\| pass \\|.*\\| flume-a-particle-friction-0.6 \\| h_deposit_m \\| 0.1526 ± 9.531e-04 \\| 2 σ \\| 0.1514 ± 0.0018 \\(10\\) \\| -1.23 σ \\| pass \\|.*\\| innsbruck-steel-30 \\| F_peak_N \\| \\| \\| not run yet \\|.*\\| moriguchi-65 \\| F_peak_N \\| 470 – 513 \\| inside, or within 10 % \\| 1469 ± 18 \\(3\\) \\| 186.4 % above \\| \\*\\*MISS\\*\\* \\|.*\\| jiang-towhata-L34-H15-a45 \\| F_late_cell_N\\[0\\] per width \\| 190 \\| 25 % \\| 150.2 ± 6.3 \\(3\\) \\| -20.9 % \\| pass \\|"
   ARGS validate --table-only --results ${PROJECT_SOURCE_DIR}/docs/validation --doc validation-committed.md)
 # A plan of one's own that gives its scenario as a path: the runs go under the scenario's name,
 # as independent jobs two at a time, and a premise check (min) is read from them.
