@@ -108,7 +108,7 @@ def main():
         cmd = [sys.executable, RECORDER, work, name, *extra, "--packing", str(k), "--noise-sd", "0", "--np", "1"]
         done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if done.returncode != 0:
-            sys.exit(f"liggghts_ensemble: packing {k} failed: {done.stderr[-400:]}")
+            sys.exit(f"liggghts_ensemble: packing {k} failed (runs so far kept in {work}): {done.stderr[-400:]}")
         return os.path.join(work, name)
 
     with ThreadPoolExecutor(max_workers=a.jobs) as pool:
