@@ -1087,7 +1087,29 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     // The amplitude runs from the scenario's value towards this probe only (a = 1 at the probe),
     // up to the cap of design::signature_amplitude_cap: the other side has its own probe.
     const double step = c.probe - c.nominal;
-    c.fit = design::fit_signature(dz, c.signature_z, 0.0, design::signature_amplitude_cap(c.nominal, c.probe, c.lo, c.hi, mech.discrete), 1);
+    const double cap = design::signature_amplitude_cap(c.nominal, c.probe, c.lo, c.hi, mech.discrete);
+    // Measured with two seeds or more, the probe's own scatter weighs its residual
+    // (design::fit_signature_grown): the recording, drawn from the mechanism at that value,
+    // scatters as the runs there do. Why: on a LIGGGHTS recording of particle friction 0.6 (0.4 in
+    // flume-A, packing 101) the one probe seed at 0.6 read the impact's features 3.7–5.7σ off in
+    // the ensemble's σ, where Rampart's own seeds at 0.6 scatter the 1 ms peak 0.60 N against
+    // 0.34 N; it screened fourth at χ² 107 with an estimate of 0.594, never confirmed, and
+    // polydispersity was fitted.
+    if (pt.features.size() >= 2) {
+      const auto own = own_scatter(v.mechanism, v.probe);
+      const double n_ens = static_cast<double>(ens.features.size());
+      std::vector<double> growth(dz.size(), 0.0);
+      std::vector<char> penalised(dz.size(), 0);
+      for (std::size_t i = 0; i < growth.size(); ++i) {
+        penalised[i] = !scatter_free[i];
+        if (std::isfinite(own[i]) && sigma[i] > 0.0) {
+          growth[i] = std::max(0.0, own[i] * own[i] - sd_f[i] * sd_f[i]) * (1.0 + 1.0 / n_ens) / (sigma[i] * sigma[i]);
+        }
+      }
+      c.fit = design::fit_signature_grown(dz, c.signature_z, growth, penalised, 0.0, cap, 1);
+    } else {
+      c.fit = design::fit_signature(dz, c.signature_z, 0.0, cap, 1);
+    }
     c.parameter_estimate = c.nominal + c.fit.amplitude * step;
     if (mech.discrete) c.parameter_estimate = c.fit.amplitude >= 0.5 ? c.probe : c.nominal;
     c.delta_chi2 = c.fit.chi2_none - c.fit.chi2;
@@ -1208,6 +1230,46 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       for (const auto& v : screened) keep_if_better(v, screen(v));
       out.notes.push_back(fmt::format("signatures: weak beside their probe seeds' noise where they could explain the deviation, measured with {} seeds: {}",
                                       o.replicate_seeds, fmt::join(what, ", ")));
+    }
+  }
+  // Every cheap candidate the screening cannot rule out — within 9 of the best plus three s.d. of
+  // their screenings' noise (design::screening_out_of_reach), an effect of 3σ or more — is probed
+  // with running_seeds seeds, so its signature is a mean of paired seeds and its residual is
+  // weighed by its own scatter (screen, above), as the confirmation weighs it. The nominal band
+  // alone ranks a mechanism that makes the impact more chaotic by its one seed's draw. Not under a
+  // run budget, nor in a quick answer.
+  if (o.budget_runs == 0 && !o.quick && o.running_seeds > o.signature_seeds) {
+    // Per library entry — a name's sub-models each (the tiny flume's concealed cdt rolling
+    // resistance screens behind epsd2) — its better probe by the information criterion.
+    std::map<std::size_t, CandidateResult> per_entry;
+    for (const auto& v : screened) {
+      CandidateResult c = screen(v);
+      const auto it = per_entry.find(v.mechanism);
+      if (it == per_entry.end() || c.fit.aic < it->second.fit.aic) per_entry[v.mechanism] = std::move(c);
+    }
+    double best_chi2 = std::numeric_limits<double>::infinity();
+    for (const auto& [m, c] : per_entry) {
+      if (c.delta_chi2 >= 9.0) best_chi2 = std::min(best_chi2, c.fit.chi2);
+    }
+    std::vector<Request> rq;
+    std::vector<std::string> what;
+    for (const auto& [m, c] : per_entry) {
+      const auto& mech = lib[m];
+      if (mech.cost_factor >= 2.0 || c.delta_chi2 < 9.0 || c.signature_seeds >= o.running_seeds) continue;
+      if (design::screening_out_of_reach(c.fit.chi2, best_chi2, 3.0)) continue;
+      rq.push_back({m, c.probe, o.running_seeds});
+      const bool sub_models = std::count_if(lib.begin(), lib.end(), [&](const Mechanism& e) { return e.name == mech.name; }) > 1;
+      what.push_back(sub_models ? fmt::format("{} ({}) at {:.4g} (χ² {:.4g})", mech.name, mech.what, c.probe, c.fit.chi2)
+                                : fmt::format("{} at {:.4g} (χ² {:.4g})", mech.name, c.probe, c.fit.chi2));
+    }
+    if (!rq.empty()) {
+      ensure(rq, true);
+      drop_unrun(screened);
+      best_variant.clear();
+      for (const auto& v : screened) keep_if_better(v, screen(v));
+      out.notes.push_back(fmt::format("signatures: not ruled out by the screening (within 9 of the best, χ² {:.4g}, plus three s.d. of "
+                                      "their noise), measured with {} seeds and weighed by their own scatter: {}",
+                                      best_chi2, o.running_seeds, fmt::join(what, ", ")));
     }
   }
   std::vector<std::size_t> order;  // library entries, best first

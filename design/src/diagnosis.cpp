@@ -484,6 +484,57 @@ SignatureFit fit_signature(const std::vector<double>& d, const std::vector<doubl
   return f;
 }
 
+SignatureFit fit_signature_grown(const std::vector<double>& d, const std::vector<double>& s, const std::vector<double>& growth,
+                                 const std::vector<char>& penalised, double a_min, double a_max, int p) {
+  const std::size_t n = std::min(d.size(), s.size());
+  const auto g = [&](std::size_t i) { return i < growth.size() && std::isfinite(growth[i]) ? std::max(0.0, growth[i]) : 0.0; };
+  const auto used = [&](std::size_t i) { return std::isfinite(d[i]) && std::isfinite(s[i]); };
+  const auto misfit = [&](double a) {
+    double q = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!used(i)) continue;
+      const double v = 1.0 + g(i) * a * a;
+      q += (d[i] - a * s[i]) * (d[i] - a * s[i]) / v + (i < penalised.size() && penalised[i] ? std::log(v) : 0.0);
+    }
+    return q;
+  };
+  SignatureFit f = fit_signature(d, s, a_min, a_max, p);
+  bool grows = false;
+  for (std::size_t i = 0; i < n; ++i) grows = grows || (used(i) && g(i) > 0.0);
+  if (!grows || !(a_max > a_min)) return f;
+  // Every step's value and the golden section between the best step's neighbours: v_i(a) makes
+  // the misfit a ratio of polynomials in a, which need not have one minimum on the whole range.
+  constexpr int steps = 400;
+  double best_a = a_min, best_q = misfit(a_min);
+  for (int k = 1; k <= steps; ++k) {
+    const double a = a_min + (a_max - a_min) * k / steps;
+    if (const double q = misfit(a); q < best_q) best_a = a, best_q = q;
+  }
+  const double h = (a_max - a_min) / steps;
+  double lo = std::max(a_min, best_a - h), hi = std::min(a_max, best_a + h);
+  const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), q1 = misfit(x1), q2 = misfit(x2);
+  for (int it = 0; it < 60; ++it) {
+    if (q1 < q2) hi = x2, x2 = x1, q2 = q1, x1 = hi - r * (hi - lo), q1 = misfit(x1);
+    else lo = x1, x1 = x2, q1 = q2, x2 = lo + r * (hi - lo), q2 = misfit(x2);
+  }
+  const double a = q1 < q2 ? x1 : x2;
+  if (std::min(q1, q2) < best_q) best_a = a, best_q = std::min(q1, q2);
+  f.amplitude = best_a;
+  f.chi2 = best_q;
+  double ss = 0.0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (i < n && used(i)) {
+      const double v = 1.0 + g(i) * best_a * best_a;
+      f.residual_z[i] = (d[i] - best_a * s[i]) / std::sqrt(v);
+      ss += s[i] * s[i] / v;
+    }
+  }
+  f.amplitude_sd = ss > 0.0 ? 1.0 / std::sqrt(ss) : std::numeric_limits<double>::infinity();
+  f.aic = f.chi2 + 2.0 * p;
+  return f;
+}
+
 std::vector<MisfitSample> interpolated_misfit(std::vector<Evaluation> ev, const MisfitFunction& chi2, int steps) {
   std::sort(ev.begin(), ev.end(), [](const Evaluation& a, const Evaluation& b) { return a.value < b.value; });
   std::vector<MisfitSample> out;

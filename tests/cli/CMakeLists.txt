@@ -256,6 +256,11 @@ rampart_file_test(diagnose-rivals-listed diag-no-rolling/diagnosis.json
 # where it fits better (the tiny flume's concealed rolling resistance is cdt; epsd2 screens first).
 rampart_file_test(diagnose-sub-model-confirmed diag-rolling/diagnosis.json
   "rolling_resistance's other sub-model \\(constant directional torque[^)]*\\(LIGGGHTS cdt\\)\\) screens within 9 plus one s.d.[^\"]*it stands for the name" DEPENDS diagnose-concealed-rolling)
+# Each sub-model the screening cannot rule out gets a second probe seed and is screened in its
+# own scatter (the cdt that the tiny flume conceals among them, not only the name's better one).
+rampart_file_test(diagnose-running-seeds diag-rolling/diagnosis.json
+  "signatures: not ruled out by the screening [^\"]*measured with 2 seeds and weighed by their own scatter: [^\"]*rolling_resistance \\(constant directional torque"
+  DEPENDS diagnose-concealed-rolling)
 # Features the fit leaves beyond 3σ but inside the verification seeds' Student-t gate are named
 # (summary and undecided_features_after), not called back inside the band.
 add_test(NAME cli:diagnose-undecided-after-named

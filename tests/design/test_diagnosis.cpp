@@ -251,6 +251,46 @@ TEST_CASE("RMSE floor, time shift, residual windows and the signature fit") {
   CHECK(g.chi2 == doctest::Approx(0.25 * 5.25));
 }
 
+TEST_CASE("a signature fitted with the probe's own scatter: the grown band weighs the residual, its log term keeps it honest") {
+  const std::vector<double> S{1.0, -2.0, 0.5};
+  const std::vector<double> D{2.5, -4.0, 1.0};
+  const std::vector<char> all{1, 1, 1};
+  // No growth: the plain fit, to the digit.
+  const auto plain = design::fit_signature(D, S, 0.0, 10.0);
+  const auto same = design::fit_signature_grown(D, S, {0.0, 0.0, 0.0}, all, 0.0, 10.0);
+  CHECK(same.amplitude == plain.amplitude);
+  CHECK(same.chi2 == plain.chi2);
+  // The second feature is the probe's chaotic one (variance ×4 at the probe): the recording's
+  // −5σ there costs less, and the misfit is the likelihood's, minimised over the range.
+  const std::vector<double> d{2.0, -5.0}, s{2.0, 0.0}, growth{0.0, 3.0};
+  const auto q = [&](double a, bool log_term) {
+    const double v = 1.0 + 3.0 * a * a;
+    return (2.0 - 2.0 * a) * (2.0 - 2.0 * a) + 25.0 / v + (log_term ? std::log(v) : 0.0);
+  };
+  const auto brute_minimum = [&](bool log_term) {
+    std::pair<double, double> best{0.0, q(0.0, log_term)};
+    for (int k = 1; k <= 100000; ++k) {
+      const double a = 1.5 * k / 100000.0;
+      if (q(a, log_term) < best.second) best = {a, q(a, log_term)};
+    }
+    return best;
+  };
+  const auto [brute_a, brute] = brute_minimum(true);
+  const auto f = design::fit_signature_grown(d, s, growth, {1, 1}, 0.0, 1.5);
+  CHECK(f.amplitude == doctest::Approx(brute_a).epsilon(1e-4));
+  CHECK(f.chi2 == doctest::Approx(brute).epsilon(1e-9));
+  CHECK(f.chi2 < design::fit_signature(d, s, 0.0, 1.5).chi2);  // 25 at a = 1 in the nominal band
+  CHECK(f.aic == doctest::Approx(f.chi2 + 2.0));
+  CHECK(f.residual_z[1] == doctest::Approx(-5.0 / std::sqrt(1.0 + 3.0 * f.amplitude * f.amplitude)));
+  // Without the log term the wider band pays more: the amplitude runs further.
+  const auto free_band = design::fit_signature_grown(d, s, growth, {1, 0}, 0.0, 1.5);
+  const auto [free_a, free_chi2] = brute_minimum(false);
+  CHECK(free_band.amplitude == doctest::Approx(free_a).epsilon(1e-4));
+  CHECK(free_band.chi2 == doctest::Approx(free_chi2).epsilon(1e-9));
+  CHECK(free_band.amplitude > f.amplitude + 0.01);
+  CHECK(f.chi2 > free_band.chi2);
+}
+
 TEST_CASE("the fit's surrogate: features linear between evaluations, the minimum where they meet the recording") {
   // One feature saturating with the parameter, f(x) = 1 − exp(−x/0.2), σ = 0.01, recorded at
   // x = 0.5; evaluated at 0, 0.5, 0.72 and 1.0, as peer-02's side-wall friction fit was.

@@ -46,6 +46,7 @@ struct DiagnosisOptions {
   int confirm_tied = 3;       // more cheap candidates confirmed when their screening χ² is within 9 + 1 s.d. of the best's
   int reprobe_capped = 3;     // cheap signatures probed again at their 1.5-step cap when the screening reached it
   int replicate_seeds = 2;    // seeds at the probe of a cheap signature too weak beside one seed's noise for the deviation it could explain
+  int running_seeds = 2;      // seeds at the probe of each cheap candidate the screening cannot rule out, weighed then by its own scatter
   int refine_steps = 1;       // search steps for each confirmed rival that removes at least half the best's misfit
   int refine_more_steps = 2;  // further steps, each only for a rival whose surrogate minimum lies below the leader's run
   int tie_seeds = 4;          // seeds at the standing values of the leader and of a contender within 2 s.d. of its χ²

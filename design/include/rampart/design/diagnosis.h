@@ -156,6 +156,17 @@ struct SignatureFit {
 };
 SignatureFit fit_signature(const std::vector<double>& deviation_z, const std::vector<double>& signature_z, double a_min,
                            double a_max, int parameters = 1);
+// The same fit where the seeds scatter more with the mechanism switched on: feature i's variance,
+// in units of its σ², grows as v_i(a) = 1 + growth_i·a² (design::scatter_grown_from's law, growth_i
+// the excess at the probe, a = 1), and the misfit is −2 ln of the normal likelihood relative to
+// the scenario's scatter, Σ (d_i − a·s_i)²/v_i + ln v_i — the log term over the `penalised`
+// features only (as the fit's χ²: not the scatter-free ones) — so a band that widens does not
+// explain a deviation for free. chi2 includes the log terms; residual_z is r_i/√v_i. Minimised
+// over [a_min, a_max] on a grid of 400 steps, refined by golden section in the best step's
+// neighbourhood. With every growth 0 it is fit_signature.
+SignatureFit fit_signature_grown(const std::vector<double>& deviation_z, const std::vector<double>& signature_z,
+                                 const std::vector<double>& growth, const std::vector<char>& penalised, double a_min, double a_max,
+                                 int parameters = 1);
 
 // The misfit between evaluated values of one parameter, from a surrogate: each evaluation's
 // feature means, mean force history, feature scatter and seed count are taken linear in the
