@@ -831,6 +831,22 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     window_seeds = design::window_seed_stats(seed_means);
   }
   std::vector<double> sd_f = sd_of_compared(stats);  // the ensemble's
+  // The ensemble seeds' correlation between the compared features: the impact's features (the
+  // rise time, the peak time, the second peak; ρ 0.7–0.9 over flume-A's ten seeds) move together
+  // from seed to seed, so the noise of a mean's misfit on them adds up where their residuals lie
+  // as a seed's draw would put them, and cancels where they lie against it (chi2_against's variance).
+  std::vector<std::vector<double>> feature_rho;
+  {
+    std::vector<std::vector<double>> seed_values(ens.features.size(), std::vector<double>(out.before.size(), nan));
+    for (std::size_t s = 0; s < ens.features.size(); ++s) {
+      for (std::size_t i = 0; i < out.before.size(); ++i) {
+        for (const auto& f : ens.features[s]) {
+          if (f.name == out.before[i].name) seed_values[s][i] = f.value;
+        }
+      }
+    }
+    feature_rho = design::feature_seed_correlation(seed_values);
+  }
   // Features the scenario as given leaves without seed scatter — the retained mass, when every
   // grain stays behind the barrier in every run — would be weighed at their resolution floor
   // everywhere. Where a mechanism makes them scatter (random grain sizes: 8000 uniform sizes of
@@ -849,7 +865,8 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   // `variance`, when given, receives the sampling variance of the χ² from the noise of the k-seed
   // means: a term r²/v whose mean carries a share q = (s²/k)/v of v scatters by
   // 4·(r²/v − q)·q + 2q² (the window's noise taken as one offset, as the bootstrap below does:
-  // the larger bound). The fit's interval uses it (design::misfit_minimum).
+  // the larger bound), the features' noise linked as the seeds link them (feature_rho), the
+  // windows' from one to the next. The fit's interval uses it (design::misfit_minimum).
   // `own_sd` (per compared feature, NaN where unknown; may be empty): the evaluated value's own
   // seed scatter (own_scatter), where larger than the ensemble's.
   // A feature's term then carries ln(v / v_ensemble) too: −2 ln of the normal likelihood is
@@ -867,9 +884,14 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                 const std::vector<double>& own_sd, std::size_t left_out, double* variance = nullptr,
                                 const MeanNoise* mean_noise = nullptr, Chi2Terms* terms = nullptr) {
     double s = 0.0, var = 0.0;
-    const auto add = [&](double term, double q) {
+    // Each feature term's noise 4·(r²/v − q)·q + 2q² splits as the windows' below: the part that
+    // moves with the mean's offset (signed as the residual), linked between features as the
+    // ensemble's seeds link them (feature_rho), and 2q².
+    std::vector<double> feature_linked(means.size(), 0.0), feature_own(means.size(), 0.0);
+    const auto add = [&](std::size_t i, double term, double q, double residual) {
       s += term;
-      var += 4.0 * std::max(0.0, term - q) * q + 2.0 * q * q;
+      feature_linked[i] = (residual < 0.0 ? -2.0 : 2.0) * std::sqrt(std::max(0.0, term - q) * q);
+      feature_own[i] = 2.0 * q * q;
     };
     if (terms) {
       *terms = {};
@@ -885,11 +907,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       double sm = sd;  // the scatter of the seeds behind the mean
       if (mean_noise && i < mean_noise->feature_sd.size() && std::isfinite(mean_noise->feature_sd[i])) sm = std::max(sd, mean_noise->feature_sd[i]);
       const double term = (target_features[i] - means[i]) * (target_features[i] - means[i]) / v;
-      add(term, sm * sm / k / v);
+      add(i, term, sm * sm / k / v, target_features[i] - means[i]);
       const double penalty = !scatter_free[i] && sd > sd_f[i] ? std::log(v / variance_at(sd_f[i])) : 0.0;
       s += penalty;
       if (terms) terms->feature[i] = term, terms->scatter_penalty += penalty;
     }
+    var += design::correlated_noise_variance(feature_linked, feature_rho, feature_own);
     if (left_out != means.size()) {
       std::vector<double> r2(windows, 0.0), b2(windows, 0.0), m2(windows, 0.0), r1(windows, 0.0);
       for (std::size_t t = 0; t < std::min({n, series.size(), target_N.size()}); ++t) {

@@ -735,11 +735,51 @@ WindowSeedStats window_seed_stats(const std::vector<std::vector<double>>& seed_w
     }
     out.var_of_mean[w] = v / static_cast<double>(k - 1);
     if (w == 0 || k < 4 || !(v > 0.0) || !(v_before > 0.0)) continue;
-    const double r = std::clamp(c / std::sqrt(v * v_before), -0.999999, 0.999999);
-    const double lowered = std::tanh(std::atanh(r) - 1.0 / std::sqrt(static_cast<double>(k) - 3.0));
-    out.rho[w] = std::clamp(lowered, 0.0, 0.98);
+    out.rho[w] = std::max(0.0, lowered_correlation(c / std::sqrt(v * v_before), k));
   }
   return out;
+}
+
+double lowered_correlation(double r, std::size_t k) {
+  if (k < 4 || !std::isfinite(r)) return 0.0;
+  const double z = std::atanh(std::clamp(std::abs(r), 0.0, 0.999999)) - 1.0 / std::sqrt(static_cast<double>(k) - 3.0);
+  return z > 0.0 ? std::copysign(std::min(std::tanh(z), 0.98), r) : 0.0;
+}
+
+std::vector<std::vector<double>> feature_seed_correlation(const std::vector<std::vector<double>>& seed_features) {
+  std::size_t n = 0;
+  for (const auto& s : seed_features) n = std::max(n, s.size());
+  std::vector<std::vector<double>> rho(n, std::vector<double>(n, 0.0));
+  const auto value = [&](std::size_t s, std::size_t i) { return i < seed_features[s].size() ? seed_features[s][i] : nan; };
+  for (std::size_t i = 0; i < n; ++i) {
+    rho[i][i] = 1.0;
+    for (std::size_t j = 0; j < i; ++j) {
+      std::vector<double> a, b;
+      for (std::size_t s = 0; s < seed_features.size(); ++s) {
+        if (std::isfinite(value(s, i)) && std::isfinite(value(s, j))) a.push_back(value(s, i)), b.push_back(value(s, j));
+      }
+      if (a.size() < 4) continue;
+      const double ma = sample_mean_sd(a).first, mb = sample_mean_sd(b).first;
+      double c = 0.0, va = 0.0, vb = 0.0;
+      for (std::size_t s = 0; s < a.size(); ++s) c += (a[s] - ma) * (b[s] - mb), va += (a[s] - ma) * (a[s] - ma), vb += (b[s] - mb) * (b[s] - mb);
+      if (!(va > 0.0) || !(vb > 0.0)) continue;
+      rho[i][j] = rho[j][i] = lowered_correlation(c / std::sqrt(va * vb), a.size());
+    }
+  }
+  return rho;
+}
+
+double correlated_noise_variance(const std::vector<double>& linked_sd, const std::vector<std::vector<double>>& rho,
+                                 const std::vector<double>& own_variance) {
+  double linked = 0.0, own = 0.0;
+  for (std::size_t i = 0; i < linked_sd.size(); ++i) {
+    for (std::size_t j = 0; j < linked_sd.size(); ++j) {
+      const double r = i == j ? 1.0 : i < rho.size() && j < rho[i].size() ? rho[i][j] : 0.0;
+      linked += r * linked_sd[i] * linked_sd[j];
+    }
+  }
+  for (const double v : own_variance) own += v;
+  return std::max(0.0, linked) + own;
 }
 
 double chained_noise_variance(const std::vector<double>& linked_sd, const std::vector<double>& rho, const std::vector<double>& own_variance) {

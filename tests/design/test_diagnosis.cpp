@@ -693,6 +693,42 @@ TEST_CASE("the history's windows: the seeds' window-to-window link, lowered by o
   CHECK(design::window_seed_stats({{0.0, 1.0, 1.0}, {0.0, -1.0, -1.0}, {0.0, 0.2, 0.2}}).rho[2] == 0.0);
 }
 
+TEST_CASE("a few seeds' correlation is lowered by one standard error of Fisher's z, sign kept") {
+  CHECK(design::lowered_correlation(0.9, 3) == 0.0);  // three seeds say nothing
+  CHECK(design::lowered_correlation(0.9, 7) == doctest::Approx(std::tanh(std::atanh(0.9) - 0.5)));
+  CHECK(design::lowered_correlation(-0.9, 7) == doctest::Approx(-std::tanh(std::atanh(0.9) - 0.5)));
+  CHECK(design::lowered_correlation(0.4, 7) == 0.0);  // atanh 0.4 = 0.42 < 1/√4
+  CHECK(design::lowered_correlation(1.0, 100) == doctest::Approx(0.98));
+  // Features over five seeds: the second is the first doubled (ρ 1, clipped), the third its
+  // negative plus a little, the fourth has no scatter, the fifth is missing in one seed.
+  const double n = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::vector<double>> seeds = {
+      {1.0, 2.0, -1.1, 5.0, 0.3}, {-1.0, -2.0, 1.0, 5.0, n}, {0.5, 1.0, -0.4, 5.0, 0.1}, {-0.5, -1.0, 0.6, 5.0, -0.2}, {0.0, 0.0, -0.1, 5.0, 0.4}};
+  const auto rho = design::feature_seed_correlation(seeds);
+  REQUIRE(rho.size() == 5);
+  for (std::size_t i = 0; i < 5; ++i) CHECK(rho[i][i] == 1.0);
+  CHECK(rho[0][1] == doctest::Approx(0.98));
+  CHECK(rho[1][0] == rho[0][1]);
+  CHECK(rho[0][2] < -0.5);
+  CHECK(rho[0][3] == 0.0);  // no scatter
+  CHECK(rho[0][4] == 0.0);  // four seeds give both: 1/√1 lowers anything below 0.76 to 0
+}
+
+TEST_CASE("the noise of terms linked through a correlation matrix") {
+  const std::vector<std::vector<double>> identity = {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
+  CHECK(design::correlated_noise_variance({1.0, 2.0, 3.0}, identity, {0.5, 0.0, 0.0}) == doctest::Approx(14.5));
+  // As many terms as the Markov chain's, the same numbers: (1 + 2 + 3)² when fully linked.
+  const std::vector<std::vector<double>> ones = {{1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}};
+  CHECK(design::correlated_noise_variance({1.0, 2.0, 3.0}, ones, {}) ==
+        doctest::Approx(design::chained_noise_variance({1.0, 2.0, 3.0}, {0.0, 1.0, 1.0}, {})));
+  // Linked with opposite signs: they cancel, (1 − 2)² = 1; anti-correlated with opposite signs: add.
+  CHECK(design::correlated_noise_variance({1.0, -2.0}, {{1.0, 1.0}, {1.0, 1.0}}, {}) == doctest::Approx(1.0));
+  CHECK(design::correlated_noise_variance({1.0, -2.0}, {{1.0, -0.5}, {-0.5, 1.0}}, {}) == doctest::Approx(1.0 + 4.0 + 2.0));
+  // A matrix of lowered correlations that is not positive semidefinite: the linked part is never negative.
+  const std::vector<std::vector<double>> bad = {{1.0, -0.98, -0.98}, {-0.98, 1.0, -0.98}, {-0.98, -0.98, 1.0}};
+  CHECK(design::correlated_noise_variance({1.0, 1.0, 1.0}, bad, {0.25}) == doctest::Approx(0.25));
+}
+
 TEST_CASE("the noise of linked terms adds up: a Markov chain's variance of a sum") {
   // Unlinked: the variances add (1 + 4 + 9, and 0.5 of their own).
   CHECK(design::chained_noise_variance({1.0, 2.0, 3.0}, {0.0, 0.0, 0.0}, {0.5}) == doctest::Approx(14.5));

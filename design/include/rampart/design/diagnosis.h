@@ -283,6 +283,24 @@ struct WindowSeedStats {
 };
 WindowSeedStats window_seed_stats(const std::vector<std::vector<double>>& seed_window_means);
 
+// A sample correlation of k seeds moved one standard error of Fisher's z towards 0,
+// sign(r)·tanh(max(0, |atanh r| − 1/√(k − 3))), and clipped to [−0.98, 0.98], so that a few
+// seeds' chance agreement is not taken for a link (Fisher 1921, z = atanh r with s.e. 1/√(k − 3));
+// 0 with fewer than four seeds.
+double lowered_correlation(double r, std::size_t k);
+
+// The seeds' correlation between features, from their values ([seed][feature]), each pair over
+// the seeds that give both, lowered (lowered_correlation); 1 on the diagonal, 0 between a feature
+// and one without scatter (or with fewer than four seeds giving both).
+std::vector<std::vector<double>> feature_seed_correlation(const std::vector<std::vector<double>>& seed_features);
+
+// The variance of a sum of terms whose noise is linked through a correlation matrix:
+// Σ_i Σ_j ρ_ij·l_i·l_j + Σ_i i_i, with l_i each term's linked noise (s.d., signed) and i_i its own.
+// The double sum is taken as 0 where it comes out negative: a matrix of lowered correlations need
+// not be positive semidefinite. The identity gives Σ l² + Σ i, terms independent.
+double correlated_noise_variance(const std::vector<double>& linked_sd, const std::vector<std::vector<double>>& rho,
+                                 const std::vector<double>& own_variance);
+
 // The variance of a sum of terms whose noise is linked from one term to the next as a first-order
 // Markov chain: Σ_w Σ_v ρ_wv·l_w·l_v + Σ_w i_w, with ρ_wv the product of the links between w and v
 // (rho[w] links w to w − 1), l_w each term's linked noise (s.d., signed) and i_w its own.
