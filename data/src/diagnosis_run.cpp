@@ -1404,9 +1404,23 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                                         fmt::join(tied, ", "), best_screen));
       }
     }
+    // A confirmation adds at least one seed the screening did not score: an estimate at a probe
+    // run with two seeds (step 4's second seed) would otherwise be confirmed on the very runs it
+    // was screened on, and one unlucky pair of seeds would decide both. (LIGGGHTS's particle
+    // friction 0.6, packing 101: its two probe seeds read the 1 ms peak +2.3 standard errors above
+    // ten seeds of the scenario at 0.6, and its confirmation was those two seeds again.)
+    std::vector<std::string> fresh_seed;  // the values screened on as many seeds as a confirmation has
+    const auto seeds_to_confirm = [&](std::size_t m, double x) {
+      int have = 0;
+      for (const auto& p : points[m]) {
+        if (same_value(p.p, x)) have = static_cast<int>(p.features.size());
+      }
+      if (have >= o.signature_seeds + 1) fresh_seed.push_back(fmt::format("{} [{}] at {:.4g} ({} → {})", lib[m].name, lib[m].what, x, have, have + 1));
+      return design::confirmation_seeds(o.signature_seeds, have);
+    };
     const auto confirm = [&](const std::vector<std::size_t>& which) {
       std::vector<Request> rq;
-      for (const auto k : which) rq.push_back({order[chosen[k]], chosen_value[k], o.signature_seeds + 1});
+      for (const auto k : which) rq.push_back({order[chosen[k]], chosen_value[k], seeds_to_confirm(order[chosen[k]], chosen_value[k])});
       ensure(rq, true);  // a value that cannot be run scores χ² = ∞ (chi2_at): not confirmed as explaining
       // An estimate the engine cannot run is confirmed at the candidate's screened probe instead,
       // which ran (a linear signature overshoots a response that grows faster: polydispersity
@@ -1419,7 +1433,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         out.notes.push_back(fmt::format("confirmation: {} could not be run at its estimate {:.4g}; confirmed at its probe {:.4g} instead",
                                         c.mechanism, chosen_value[k], c.probe));
         chosen_value[k] = c.probe;
-        rq.push_back({order[chosen[k]], chosen_value[k], o.signature_seeds + 1});
+        rq.push_back({order[chosen[k]], chosen_value[k], seeds_to_confirm(order[chosen[k]], chosen_value[k])});
       }
       ensure(rq, true);
       for (const auto k : which) {
@@ -1472,7 +1486,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       }
       if (!siblings.empty()) {
         std::vector<Request> rq;
-        for (const auto& s : siblings) rq.push_back({s.entry, s.value, o.signature_seeds + 1});
+        for (const auto& s : siblings) rq.push_back({s.entry, s.value, seeds_to_confirm(s.entry, s.value)});
         ensure(rq, true);
         // Scored as the refinement scores (2c): the best of its runs with signature_seeds + 1
         // seeds or more; and, as there, searched while not better than the one ranked — the
@@ -1542,6 +1556,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       }
     }
     confirm(still_open);
+    if (!fresh_seed.empty()) {
+      out.notes.push_back(fmt::format("confirmation: values the screening scored on as many seeds as a confirmation has get one more, "
+                                      "so that no confirmation rests on the screening's runs alone: {}",
+                                      fmt::join(fresh_seed, ", ")));
+    }
     // Rank r's runs at its confirmed value, and the noise of its confirmed χ² there (chi2_sd_at).
     const auto standing = [&](std::size_t r) -> const Point& { return point_of(order[r], *out.candidates[r].confirmed_value); };
     const auto noise_of = [&](std::size_t r) { return chi2_sd_at(standing(r), own_scatter(order[r], standing(r).p)); };

@@ -740,6 +740,8 @@ WindowSeedStats window_seed_stats(const std::vector<std::vector<double>>& seed_w
   return out;
 }
 
+int confirmation_seeds(int signature_seeds, int seeds_screened) { return std::max(signature_seeds + 1, seeds_screened + 1); }
+
 double lowered_correlation(double r, std::size_t k) {
   if (k < 4 || !std::isfinite(r)) return 0.0;
   const double z = std::atanh(std::clamp(std::abs(r), 0.0, 0.999999)) - 1.0 / std::sqrt(static_cast<double>(k) - 3.0);

@@ -693,6 +693,13 @@ TEST_CASE("the history's windows: the seeds' window-to-window link, lowered by o
   CHECK(design::window_seed_stats({{0.0, 1.0, 1.0}, {0.0, -1.0, -1.0}, {0.0, 0.2, 0.2}}).rho[2] == 0.0);
 }
 
+TEST_CASE("a confirmation runs at least one seed the screening did not score") {
+  CHECK(design::confirmation_seeds(1, 0) == 2);  // a new value: signature_seeds + 1
+  CHECK(design::confirmation_seeds(1, 1) == 2);  // at a one-seed probe: one more, as before
+  CHECK(design::confirmation_seeds(1, 2) == 3);  // at a probe with its second seed (step 4)
+  CHECK(design::confirmation_seeds(2, 2) == 3);
+}
+
 TEST_CASE("a few seeds' correlation is lowered by one standard error of Fisher's z, sign kept") {
   CHECK(design::lowered_correlation(0.9, 3) == 0.0);  // three seeds say nothing
   CHECK(design::lowered_correlation(0.9, 7) == doctest::Approx(std::tanh(std::atanh(0.9) - 0.5)));

@@ -233,6 +233,11 @@ bool screening_out_of_reach(double chi2, double chi2_best, double n_sd = 3.0);
 // combined in quadrature. The s.d.s come from the seeds' own scatter behind each mean.
 bool chi2_within_noise(double best, double best_sd, double other, double other_sd, double margin);
 
+// The seeds a confirmation runs at a value where the screening already ran `seeds_screened`:
+// signature_seeds + 1, and always at least one the screening did not score, so that a value
+// screened on as many seeds as a confirmation has is not confirmed on the same runs.
+int confirmation_seeds(int signature_seeds, int seeds_screened);
+
 // How far a signature measured at `probe` (from the scenario's `nominal`) is extrapolated, as
 // its amplitude a (a = 1 at the probe): 1.5 probe steps — responses are not linear, and the
 // confirmation and the fit explore beyond with runs — and never past the bound [lo, hi] on the
