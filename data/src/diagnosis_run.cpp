@@ -2102,7 +2102,13 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   out.history.significant_after = !out.after.empty() && std::isfinite(out.history.z_after) && out.history.z_after >= out.history.gate;
   sig_after += out.history.significant_after ? 1 : 0;
   const std::size_t sig_before = significant.size() + (out.history.significant ? 1 : 0);
-  const design::FitVerdict verdict = design::fit_verdict({out.improvement, history_at_floor, sig_before, sig_after, !out.after.empty()});
+  std::size_t newly_significant = out.history.significant_after && !out.history.significant ? 1 : 0;
+  for (const auto& d : out.after) {
+    const auto was = std::find_if(out.before.begin(), out.before.end(), [&](const auto& b) { return b.name == d.name; });
+    if (d.significant && (was == out.before.end() || !was->significant)) ++newly_significant;
+  }
+  const design::FitVerdict verdict =
+      design::fit_verdict({out.improvement, history_at_floor, sig_before, sig_after, !out.after.empty(), newly_significant});
   out.improvement_significant = verdict.history_improved;
   out.verdict = verdict.explained ? "explained" : "unexplained";
   for (const auto& d : out.after) {

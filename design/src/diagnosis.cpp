@@ -77,7 +77,14 @@ std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& 
   const auto& f = r.force;
   const auto smooth = centred_moving_average(f.total_N, smoothing_samples(f, o.summary));
   const double t_end = f.t_s.empty() ? 0.0 : f.t_s.back();
-  const double tp = s.t_peak_smoothed_s;
+  // The peak's time is its top's centroid, not the time of the 20 ms mean's maximum: on a flat
+  // top the maximum jumps between the first impact and the pile-up behind it (flume-A at
+  // particle friction 0.6, ten seeds: the maximum's time 1.047 ± 0.037 s, the top's centroid
+  // 1.059 ± 0.026 s; at 0.4, 0.990 ± 0.033 against 0.978 ± 0.013 s — LIGGGHTS's seven packings
+  // 0.961 ± 0.017 against 0.969 ± 0.008 s), and the rise time, the decay and the second peak,
+  // measured from it, jumped with it.
+  const double tp = smooth.empty() || !(s.F_peak_smoothed_N > 0.0) ? s.t_peak_smoothed_s
+                                                                     : top_centroid_time(f.t_s, smooth, o.peak_top_fraction);
   std::vector<Feature> out;
   const double ta = opt(s.t_arrival_s);
   out.push_back({"t_arrival_s", "s", ta});
@@ -798,7 +805,7 @@ double chained_noise_variance(const std::vector<double>& linked_sd, const std::v
 FitVerdict fit_verdict(const FitVerdictInput& in) {
   FitVerdict v;
   v.history_improved = !in.history_at_floor && in.improvement && *in.improvement >= 0.5 &&
-                       (!in.verified || in.significant_after < in.significant_before);
+                       (!in.verified || (in.significant_after < in.significant_before && in.newly_significant == 0));
   if (v.history_improved) {
     v.explained = true, v.route = FitVerdictRoute::history;
   } else if (in.history_at_floor && in.verified && in.significant_before > 0 && in.significant_after == 0) {

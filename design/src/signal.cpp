@@ -367,6 +367,26 @@ Peak find_peak(std::span<const double> t_s, std::span<const double> values) {
   return {i, t_s[i], *it};
 }
 
+double top_centroid_time(std::span<const double> t_s, std::span<const double> values, double fraction) {
+  constexpr const char* what = "top centroid";
+  const Peak top = find_peak(t_s, values);
+  if (!(fraction > 0.0 && fraction < 1.0)) {
+    throw InputError(fmt::format("{}: fraction {}; allowed: 0 < fraction < 1", what, format_value(fraction)));
+  }
+  if (!(top.value > 0.0)) throw InputError(fmt::format("{}: maximum {}; allowed: above 0", what, format_value(top.value)));
+  const double threshold = fraction * top.value;
+  const std::size_t n = values.size();
+  double weight = 0.0, moment = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double excess = values[i] - threshold;
+    if (!(excess > 0.0)) continue;
+    const double span = 0.5 * ((i + 1 < n ? t_s[i + 1] : t_s[i]) - (i > 0 ? t_s[i - 1] : t_s[i]));
+    const double w = excess * (n > 1 ? span : 1.0);
+    weight += w, moment += w * t_s[i];
+  }
+  return weight > 0.0 ? moment / weight : top.t_s;
+}
+
 std::optional<Crossing> first_crossing(std::span<const double> t_s, std::span<const double> values,
                                        double threshold) {
   constexpr const char* what = "first crossing";

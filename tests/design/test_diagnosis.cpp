@@ -465,6 +465,9 @@ TEST_CASE("fit_verdict: the history decides where it had a misfit to remove, the
   CHECK(design::fit_verdict({0.5, false, 2, 1, true}).explained);
   CHECK_FALSE(design::fit_verdict({0.49, false, 2, 0, true}).explained);
   CHECK_FALSE(design::fit_verdict({0.9, false, 2, 2, true}).explained);
+  // Fewer outside, but one pushed out that was inside before: contradicted.
+  CHECK_FALSE(design::fit_verdict({0.9, false, 4, 3, true, 1}).explained);
+  CHECK(design::fit_verdict({0.9, false, 4, 3, true, 0}).explained);
   // A history above its floor that the fit did not improve: every feature back is not enough.
   v = design::fit_verdict({0.1, false, 2, 0, true});
   CHECK_FALSE(v.explained);

@@ -232,6 +232,34 @@ TEST_CASE("signal: the Gaussian trend of a rise to a lasting plateau is below th
                        doctest::Contains("Gaussian trend: needs at least 4 samples (has 3)"), InputError);
 }
 
+TEST_CASE("signal: a top's centroid moves continuously where the maximum's time jumps") {
+  // Two humps at t = 1 and t = 3 on a 0.01 grid; the second's height h is swept past the first's.
+  std::vector<double> t;
+  for (int i = 0; i <= 400; ++i) t.push_back(0.01 * i);
+  const auto humps = [&](double h) {
+    std::vector<double> v;
+    for (double x : t) v.push_back(std::exp(-std::pow((x - 1.0) / 0.2, 2)) + h * std::exp(-std::pow((x - 3.0) / 0.2, 2)));
+    return v;
+  };
+  // One hump: its centre (the excess over 0.9 of it is symmetric about it).
+  CHECK(top_centroid_time(t, humps(0.0), 0.9) == doctest::Approx(1.0).epsilon(1e-9));
+  // Equal humps: half-way; a second hump below 0.9 of the first: not counted.
+  CHECK(top_centroid_time(t, humps(1.0), 0.9) == doctest::Approx(2.0).epsilon(1e-9));
+  CHECK(top_centroid_time(t, humps(0.89), 0.9) == doctest::Approx(1.0).epsilon(1e-9));
+  // Across the swap the maximum's time jumps by 2 s; the centroid moves by little per step.
+  double before = top_centroid_time(t, humps(0.9), 0.9);
+  for (double h = 0.91; h <= 1.1 + 1e-9; h += 0.01) {
+    const double now = top_centroid_time(t, humps(h), 0.9);
+    CHECK(now >= before);
+    CHECK(now - before < 0.35);
+    before = now;
+  }
+  CHECK(find_peak(t, humps(0.99)).t_s == doctest::Approx(1.0));
+  CHECK(find_peak(t, humps(1.01)).t_s == doctest::Approx(3.0));
+  CHECK_THROWS_WITH_AS(top_centroid_time(t, humps(1.0), 1.0), doctest::Contains("fraction 1; allowed: 0 < fraction < 1"), InputError);
+  CHECK_THROWS_WITH_AS(top_centroid_time(t, std::vector<double>(t.size(), -1.0), 0.9), doctest::Contains("allowed: above 0"), InputError);
+}
+
 TEST_CASE("signal: peak, first crossing and mean over an interval on a small array") {
   const std::vector<double> t{0.0, 1.0, 2.0, 3.0, 4.0};
   const std::vector<double> v{1.0, 3.0, 7.0, 7.0, 2.0};

@@ -24,6 +24,7 @@ struct Feature {
 
 struct FeatureOptions {
   SummaryOptions summary;
+  double peak_top_fraction = 0.9;   // t_peak: the centroid of the 20 ms mean above this share of its maximum
   double decay_delay_s = 0.1;       // post-peak decay: 20 ms mean over (t_peak + delay, t_peak + delay + window]
   double decay_window_s = 0.2;      //   over the smoothed peak
   double second_peak_gap_s = 0.15;  // a second peak: the largest 20 ms mean from t_peak + gap to the late window
@@ -345,7 +346,10 @@ std::vector<std::size_t> signature_threshold_features(const std::vector<double>&
 // The verdict after the fit (step 7 of docs/diagnosis.md). Two ways lead to `explained`:
 // the force history, where it had a misfit above its floor to remove (the RMSE before above the
 // floor + 2 s.d. of the model's own seeds' scores against the others' mean), lost at least half
-// of it with fewer features outside the band; or, where the history was at that floor and so
+// of it with fewer features outside the band and none moved out of it that was inside before (a
+// mechanism that brings some features back by pushing others out is contradicted by those: the
+// tiny flume's concealed rolling resistance, not offered, read as cohesion 114 000 J/m³ that
+// fixed the arrival and the peak time and put the 20 ms peak and the decay outside); or, where the history was at that floor and so
 // holds no evidence either way, every feature that left the band before is back in it after.
 // Anything else is `unexplained`. Rivals (other confirmed candidates the recording does not tell
 // from the fitted one) do not change the verdict on either way — they are named beside it: two
@@ -358,6 +362,7 @@ struct FitVerdictInput {
   std::size_t significant_before = 0;  // features outside the band before the fit
   std::size_t significant_after = 0;   //   and after it (with the fitted mechanism's seeds)
   bool verified = false;               // the fitted mechanism was run again (the `after` features exist)
+  std::size_t newly_significant = 0;   // outside the band after the fit, inside before (the history counts)
 };
 enum class FitVerdictRoute { none, history, features };
 struct FitVerdict {

@@ -72,6 +72,13 @@ struct Peak {
 // The largest value; of equal maxima, the first.
 Peak find_peak(std::span<const double> t_s, std::span<const double> values);
 
+// The time of a record's top: the centroid of its excess over `fraction` of its maximum,
+// ∫ t·(x − f·x_max)₊ dt / ∫ (x − f·x_max)₊ dt (each sample weighted by half the span to its
+// neighbours). Unlike the maximum's time it moves continuously when two humps of nearly equal
+// height trade places: a hump that reaches the threshold enters with weight 0. 0 < fraction < 1,
+// and the maximum above 0.
+double top_centroid_time(std::span<const double> t_s, std::span<const double> values, double fraction);
+
 struct Crossing {
   std::size_t index = 0;        // first sample with value > threshold
   double t_s = 0.0;             // its time
