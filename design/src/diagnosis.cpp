@@ -83,8 +83,8 @@ std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& 
   // 1.059 ± 0.026 s; at 0.4, 0.990 ± 0.033 against 0.978 ± 0.013 s — LIGGGHTS's seven packings
   // 0.961 ± 0.017 against 0.969 ± 0.008 s), and the rise time, the decay and the second peak,
   // measured from it, jumped with it.
-  const double tp = smooth.empty() || !(s.F_peak_smoothed_N > 0.0) ? s.t_peak_smoothed_s
-                                                                     : top_centroid_time(f.t_s, smooth, o.peak_top_fraction);
+  const bool has_top = !smooth.empty() && *std::max_element(smooth.begin(), smooth.end()) > 0.0;
+  const double tp = has_top ? top_centroid_time(f.t_s, smooth, o.peak_top_fraction) : s.t_peak_smoothed_s;
   std::vector<Feature> out;
   const double ta = opt(s.t_arrival_s);
   out.push_back({"t_arrival_s", "s", ta});
