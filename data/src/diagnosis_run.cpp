@@ -538,6 +538,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
     if (std::isfinite(rec_features[0].value)) t_quiet = std::min(t_quiet, rec_features[0].value - 0.05);
     out.noise_sd_N = design::sensor_noise_sd(rec.force, std::isfinite(t_quiet) ? t_quiet : 0.0);
+    // Read again with the noise known: the fluctuation over the surge has it taken out (the runs
+    // carry none). No other feature depends on it.
+    auto fo_recording = fo;
+    fo_recording.sensor_noise_sd_N = out.noise_sd_N;
+    rec_features = design::extract_features(rec, fo_recording);
     sens = design::sensor_sigma(rec_features, rec.force, out.noise_sd_N, fo);
     for (std::size_t i = 0; i < rec_features.size() && i < sens.size(); ++i) {
       if (rec_features[i].name == "h_deposit_m") sens[i] = std::hypot(sens[i], rec_in.h_deposit_sd_m);
@@ -2004,6 +2009,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     return any;
   };
   if (o.try_pairs && o.verify_seeds >= 2 && residual_features()) {
+    std::vector<std::string> left;
+    for (const auto& d : out.after) {
+      if (d.significant) left.push_back(fmt::format("{} {:+.1f}σ", d.name, d.z));
+    }
+    out.notes.push_back(fmt::format("pair: {} alone at {:.4g} leaves {} outside the band", best.name, sel.value, fmt::join(left, ", ")));
     std::vector<double> dz_after;
     for (std::size_t i = 0; i < out.after.size(); ++i) {
       const double pred = out.after[i].predicted;
@@ -2035,6 +2045,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     const Point single{sel.value, {after_features.begin(), after_features.begin() + static_cast<std::ptrdiff_t>(paired)},
                        {after_totals.begin(), after_totals.begin() + static_cast<std::ptrdiff_t>(paired)}};
     const double chi2_single = seconds.empty() ? 0.0 : chi2_at(single, seed_scatter(single.features));
+    const double chi2_single_sd = seconds.empty() ? 0.0 : chi2_sd_at(single, seed_scatter(single.features));
     for (const auto& [second, second_fit] : seconds) {
       const auto& c2 = out.candidates[second];
       const Mechanism& m2 = lib[order[second]];
@@ -2059,9 +2070,18 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
       }
       DiagnosisResult::PairTrial trial;
       trial.mechanism = m2.name, trial.parameter = m2.parameter, trial.value = v2;
-      trial.chi2_pair = chi2_at(Point{v2, pr.features, pr.totals}, seed_scatter(pr.features));
+      const Point pair{v2, pr.features, pr.totals};
+      trial.chi2_pair = chi2_at(pair, seed_scatter(pr.features));
+      trial.chi2_pair_sd = chi2_sd_at(pair, seed_scatter(pr.features));
       trial.chi2_single = chi2_single;
-      trial.kept = trial.chi2_pair + 2.0 < trial.chi2_single - 9.0;
+      trial.chi2_single_sd = chi2_single_sd;
+      // Kept only beyond the seeds' noise too (design::chi2_within_noise, as the ties of step
+      // 5): a second mechanism is one more claim about the recording. Why: LIGGGHTS's peer-01
+      // (rolling resistance alone) fitted at 0.1877 left its probe speed at −6.9σ, just past
+      // the 6.6σ gate, and cohesion 12 600 J/m³ was kept with it on χ² 55.7 against 75.3, each
+      // carrying about ±8 of its seeds' noise.
+      trial.kept = trial.chi2_pair + 2.0 < trial.chi2_single - 9.0 &&
+                   !design::chi2_within_noise(trial.chi2_pair + 2.0, trial.chi2_pair_sd, trial.chi2_single, trial.chi2_single_sd, 9.0);
       out.pair_trial = trial;
       if (trial.kept) {
         DiagnosisResult::Selected p2;
@@ -2073,8 +2093,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         out.after = design::compare_features(rec_features, design::feature_stats(after_features), sens, o.z_threshold);
         break;
       }
-      out.notes.push_back(fmt::format("pair tried: {} with {} = {:.4g} gave χ² {:.4g} against {:.4g} for {} alone; not kept",
-                                      best.name, m2.parameter, v2, trial.chi2_pair, trial.chi2_single, best.name));
+      out.notes.push_back(fmt::format("pair tried: {} with {} = {:.4g} gave χ² {:.4g} ± {:.2g} against {:.4g} ± {:.2g} for {} alone; not kept",
+                                      best.name, m2.parameter, v2, trial.chi2_pair, trial.chi2_pair_sd, trial.chi2_single,
+                                      trial.chi2_single_sd, best.name));
     }
     if (seconds.empty()) {
       out.notes.push_back("pair: features remain outside the band, but no second candidate's signature explains them (Δχ² < 9)");

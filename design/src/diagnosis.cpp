@@ -70,6 +70,35 @@ double probe_stop_time(const ProbeRecord& p, double stop_fraction, double min_pa
   return nan;
 }
 
+// The surge of a record: its samples from the arrival to the end of the decay window.
+std::pair<std::size_t, std::size_t> surge_samples(const ForceRecord& f, double t_arrival_s, double t_end_s) {
+  const auto b = std::lower_bound(f.t_s.begin(), f.t_s.end(), t_arrival_s);
+  const auto e = std::upper_bound(b, f.t_s.end(), t_end_s);
+  return {static_cast<std::size_t>(b - f.t_s.begin()), static_cast<std::size_t>(e - f.t_s.begin())};
+}
+
+constexpr std::size_t min_surge_samples = 8;
+
+// The total force's fluctuation from one sample to the next over the surge, as a standard
+// deviation: √(Σ ΔF²/(2(n−1)) − σ_s²), the record's own white sensor noise σ_s (a first
+// difference holds 2σ_s² of it) taken out. NaN without an arrival or with fewer than 8 samples.
+// Why a feature: the grains' impacts on the wall make the load flicker, and how much is set by
+// how much energy each collision keeps — on flume-A, ten Rampart seeds give 0.334 ± 0.010 N at
+// restitution 0.5 and 0.285 ± 0.018 N at 0.2, LIGGGHTS's seven packings 0.335 ± 0.013 and
+// 0.283 ± 0.010 N, while their 20 ms peaks move by less than their scatter. A wider size
+// spread, which lowers the peak as restitution 0.2 does, leaves the flicker as it is (0.321 N at
+// a half-width of 0.13, five seeds); rolling resistance, side-wall friction and cohesion, which
+// slow the whole flow, lower both.
+double surge_fluctuation_N(const ForceRecord& f, double t_arrival_s, double t_end_s, double sensor_noise_sd_N) {
+  if (!std::isfinite(t_arrival_s) || !std::isfinite(t_end_s)) return nan;
+  const auto [b, e] = surge_samples(f, t_arrival_s, t_end_s);
+  if (e < b + min_surge_samples) return nan;
+  double ss = 0.0;
+  for (std::size_t i = b + 1; i < e; ++i) ss += (f.total_N[i] - f.total_N[i - 1]) * (f.total_N[i] - f.total_N[i - 1]);
+  const double var = ss / (2.0 * static_cast<double>(e - b - 1)) - sensor_noise_sd_N * sensor_noise_sd_N;
+  return std::sqrt(std::max(0.0, var));
+}
+
 }  // namespace
 
 std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& o) {
@@ -99,6 +128,7 @@ std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& 
   const double decay = mean_or_nan(f.t_s, smooth, tp + o.decay_delay_s, tp + o.decay_delay_s + o.decay_window_s);
   out.push_back({"decay_ratio", "1", s.F_peak_smoothed_N > 0.0 ? decay / s.F_peak_smoothed_N : nan});
   out.push_back({"F_second_peak_N", "N", max_over(f.t_s, smooth, tp + o.second_peak_gap_s, t_end - o.summary.late_window_s)});
+  out.push_back({"F_fluct_N", "N", surge_fluctuation_N(f, ta, tp + o.decay_delay_s + o.decay_window_s, o.sensor_noise_sd_N)});
   out.push_back({"F_late_N", "N", s.F_late_N});
   // The load distribution as one number, the height of action of the late load ΣF_i·h_i/ΣF_i:
   // the cells' shares are four correlated numbers that sum to one, and a top cell with 1 % of
@@ -291,6 +321,23 @@ std::vector<double> sensor_sigma(const std::vector<Feature>& obs, const ForceRec
       s = h * noise / std::sqrt(n_late) / std::max(std::abs(value("F_late_N")), 1e-300);
     }
     else if (f.name == "t_arrival_s" || f.name == "t_rise_s") s = std::isfinite(slope) && slope > 0.0 ? noise / slope : 0.0;
+    else if (f.name == "F_fluct_N" && std::isfinite(f.value) && noise > 0.0) {
+      // What the noise leaves in √(mean ΔF²/2 − σ_s²) = φ: the sampling noise of the mean over
+      // n differences, Var(ΔF²) ≈ 8σ_s²·mean(ΔF_flow²) + 8σ_s⁴ with mean(ΔF_flow²) = 2φ², and the
+      // error of σ̂_s² itself, read from the n_q quiet samples by a median absolute deviation of
+      // first differences (relative s.d. of σ̂² about √(8/n_q): the MAD's efficiency of 37 %,
+      // and neighbouring differences sharing a sample).
+      const double tp = value("t_peak_s");
+      const auto [b, e] = surge_samples(rec, value("t_arrival_s"), tp + o.decay_delay_s + o.decay_window_s);
+      const double n = static_cast<double>(std::max<std::size_t>(e, b + 2) - b - 1);
+      const double n_quiet = static_cast<double>(std::max<std::size_t>(samples_before(rec, value("t_arrival_s") - 0.05), 1));
+      const double s2 = noise * noise, phi = f.value;
+      const double sd_mean = std::sqrt((16.0 * s2 * phi * phi + 8.0 * s2 * s2) / n) / 2.0;  // of mean(ΔF²)/2
+      const double sd_noise = s2 * std::sqrt(8.0 / n_quiet);
+      // φ = √X: s.d. sd_X/(2φ), and no more than √sd_X where the noise leaves φ near 0.
+      const double sd_x = std::hypot(sd_mean, sd_noise);
+      s = std::min(sd_x / (2.0 * phi), std::sqrt(sd_x));
+    }
     out.push_back(s);
   }
   return out;
@@ -805,7 +852,8 @@ double chained_noise_variance(const std::vector<double>& linked_sd, const std::v
 FitVerdict fit_verdict(const FitVerdictInput& in) {
   FitVerdict v;
   v.history_improved = !in.history_at_floor && in.improvement && *in.improvement >= 0.5 &&
-                       (!in.verified || (in.significant_after < in.significant_before && in.newly_significant == 0));
+                       (!in.verified || (in.significant_after < in.significant_before && in.newly_significant == 0 &&
+                                         (in.significant_after == 0 || *in.improvement >= 0.75)));
   if (v.history_improved) {
     v.explained = true, v.route = FitVerdictRoute::history;
   } else if (in.history_at_floor && in.verified && in.significant_before > 0 && in.significant_after == 0) {

@@ -148,7 +148,8 @@ ordered_json diagnosis_json(const data::DiagnosisResult& r, const Provenance& pr
   if (r.pair_trial) {
     const auto& t = *r.pair_trial;
     j["pair_trial"] = {{"mechanism", t.mechanism}, {"parameter", t.parameter}, {"value", t.value}, {"chi2_pair", json_number(t.chi2_pair)},
-                       {"chi2_single", json_number(t.chi2_single)}, {"kept", t.kept}};
+                       {"chi2_single", json_number(t.chi2_single)},
+                       {"chi2_pair_sd", json_number(t.chi2_pair_sd)}, {"chi2_single_sd", json_number(t.chi2_single_sd)}, {"kept", t.kept}};
   } else {
     j["pair_trial"] = nullptr;
   }

@@ -64,6 +64,43 @@ TEST_CASE("features of a record: arrival, rise, peaks, decay, late force and the
   CHECK(std::isnan(value(f, "t_probe_stop_s")));
 }
 
+TEST_CASE("the surge's fluctuation: the load's flicker from arrival to the end of the decay window, the sensor noise taken out") {
+  // The synthetic record with a white flicker of 0.3 N (s.d.) from 0.5 s to 1.0 s (the surge:
+  // arrival 0.511 s to t_peak + 0.1 + 0.2 s) and white sensor noise of 0.2 N throughout.
+  auto r = synthetic(0.0, 0.2, 7);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0.0, 0.3);
+  for (std::size_t i = 0; i < r.force.t_s.size(); ++i) {
+    if (r.force.t_s[i] > 0.5 && r.force.t_s[i] <= 1.0) r.force.total_N[i] += n(rng);
+  }
+  design::FeatureOptions o;
+  o.summary.arrival_threshold_N = 1.05;
+  o.summary.late_window_s = 0.3;
+  const double raw = value(design::extract_features(r, o), "F_fluct_N");
+  CHECK(raw == doctest::Approx(std::hypot(0.3, 0.2)).epsilon(0.08));  // the noise still in
+  o.sensor_noise_sd_N = design::sensor_noise_sd(r.force, 0.45);
+  CHECK(o.sensor_noise_sd_N == doctest::Approx(0.2).epsilon(0.1));
+  const auto f = design::extract_features(r, o);
+  const double fluct = value(f, "F_fluct_N");
+  CHECK(fluct == doctest::Approx(0.3).epsilon(0.1));
+  CHECK(fluct < raw);
+  // Its sensor σ: what the correction leaves, a few hundredths here (400 differences, 0.2 N noise).
+  const auto sens = design::sensor_sigma(f, r.force, o.sensor_noise_sd_N, o);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f[i].name != "F_fluct_N") continue;
+    CHECK(sens[i] > 0.005);
+    CHECK(sens[i] < 0.05);
+  }
+  // A run carries no noise and takes none out: the smooth record alone flickers only by its
+  // ramp (0.1 N a sample over 89 of ~400 differences). No arrival: no value.
+  auto o_run = o;
+  o_run.sensor_noise_sd_N = 0.0;
+  CHECK(value(design::extract_features(synthetic(), o_run), "F_fluct_N") == doctest::Approx(0.1 * std::sqrt(89.0 / 389.0 / 2.0)).epsilon(0.1));
+  design::RunRecord quiet = synthetic();
+  for (double& x : quiet.force.total_N) x = 0.0;
+  CHECK(std::isnan(value(design::extract_features(quiet, o_run), "F_fluct_N")));
+}
+
 TEST_CASE("probe features: the deposit's thickness at the probe over the late window and the time the flow stops there") {
   auto r = synthetic();
   design::ProbeRecord p;
@@ -461,8 +498,11 @@ TEST_CASE("fit_verdict: the history decides where it had a misfit to remove, the
   CHECK(v.explained);
   CHECK(v.route == FitVerdictRoute::history);
   CHECK(v.history_improved);
-  // Half removed is enough, but not with as many features outside as before.
-  CHECK(design::fit_verdict({0.5, false, 2, 1, true}).explained);
+  // Half removed is enough where every feature is back, three quarters where some stay outside;
+  // never with as many outside as before.
+  CHECK(design::fit_verdict({0.5, false, 2, 0, true}).explained);
+  CHECK_FALSE(design::fit_verdict({0.56, false, 3, 2, true}).explained);
+  CHECK(design::fit_verdict({0.75, false, 2, 1, true}).explained);
   CHECK_FALSE(design::fit_verdict({0.49, false, 2, 0, true}).explained);
   CHECK_FALSE(design::fit_verdict({0.9, false, 2, 2, true}).explained);
   // Fewer outside, but one pushed out that was inside before: contradicted.

@@ -144,6 +144,7 @@ struct DiagnosisResult {
     std::string mechanism, parameter;
     double value = 0.0;
     double chi2_pair = 0.0, chi2_single = 0.0;  // the fit's χ², verify_seeds seeds each
+    double chi2_pair_sd = 0.0, chi2_single_sd = 0.0;  // their seeds' noise
     bool kept = false;
   };
   std::optional<PairTrial> pair_trial;

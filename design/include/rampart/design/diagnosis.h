@@ -30,10 +30,11 @@ struct FeatureOptions {
   double second_peak_gap_s = 0.15;  // a second peak: the largest 20 ms mean from t_peak + gap to the late window
   double stop_fraction = 0.1;       // the flow has stopped at the probe when its speed falls below this share of its top
   double grain_diameter_m = 0.0;    // the probe's heights are read off grains: their resolution (0: unknown)
+  double sensor_noise_sd_N = 0.0;   // the record's own sensor noise (first-difference σ), taken out of F_fluct_N: 0 for a run
 };
 
 // arrival, rise time, 1-sample and 20 ms peaks and the peak time, post-peak decay, second peak,
-// late force, height of action of the late load (needs the cells' heights), deposit height,
+// the force's sample-to-sample fluctuation over the surge, late force, height of action of the late load (needs the cells' heights), deposit height,
 // retained mass, probe v and h_f before the impact, the probe's flow height over the late window
 // (the deposit's thickness there once at rest) and the time the flow stops at the probe.
 std::vector<Feature> extract_features(const RunRecord& record, const FeatureOptions& options = {});
@@ -83,7 +84,8 @@ struct FeatureDeviation {
 };
 // The sensor part of each feature's σ from the recording's noise σ_s: σ_s for the one-sample
 // peak, σ_s/√w for 20 ms means (w samples), σ_s/√(samples in the window) for window means,
-// σ_s/slope for the arrival; 0 for deposit and probe features.
+// σ_s/slope for the arrival, for the fluctuation the noise its correction leaves (design/src);
+// 0 for deposit and probe features.
 std::vector<double> sensor_sigma(const std::vector<Feature>& observed, const ForceRecord& recording, double noise_sd_N,
                                  const FeatureOptions& options);
 // The two-sided quantile of Student's t with `dof` degrees of freedom for the tail probability
@@ -349,7 +351,11 @@ std::vector<std::size_t> signature_threshold_features(const std::vector<double>&
 // of it with fewer features outside the band and none moved out of it that was inside before (a
 // mechanism that brings some features back by pushing others out is contradicted by those: the
 // tiny flume's concealed rolling resistance, not offered, read as cohesion 114 000 J/m³ that
-// fixed the arrival and the peak time and put the 20 ms peak and the decay outside); or, where the history was at that floor and so
+// fixed the arrival and the peak time and put the 20 ms peak and the decay outside) — and a fit
+// that leaves any outside must have removed three quarters of the misfit (the bar for a
+// fitted model), not half: the same recording with rolling resistance not offered was fitted
+// with particle friction 0.85, 56 % removed, its arrival still +18σ and the late force outside,
+// five more features beyond 3σ, and read `explained`; or, where the history was at that floor and so
 // holds no evidence either way, every feature that left the band before is back in it after.
 // Anything else is `unexplained`. Rivals (other confirmed candidates the recording does not tell
 // from the fitted one) do not change the verdict on either way — they are named beside it: two
