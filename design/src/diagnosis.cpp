@@ -70,6 +70,9 @@ double probe_stop_time(const ProbeRecord& p, double stop_fraction, double min_pa
   return nan;
 }
 
+// The end of the post-peak decay window, where the surge ends too.
+double decay_window_end_s(double t_peak_s, const FeatureOptions& o) { return t_peak_s + o.decay_delay_s + o.decay_window_s; }
+
 // The surge of a record: its samples from the arrival to the end of the decay window.
 std::pair<std::size_t, std::size_t> surge_samples(const ForceRecord& f, double t_arrival_s, double t_end_s) {
   const auto b = std::lower_bound(f.t_s.begin(), f.t_s.end(), t_arrival_s);
@@ -125,10 +128,10 @@ std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& 
   out.push_back({"F_peak_N", "N", s.F_peak_N, false});
   out.push_back({"F_peak_20ms_N", "N", s.F_peak_smoothed_N});
   out.push_back({"t_peak_s", "s", tp});
-  const double decay = mean_or_nan(f.t_s, smooth, tp + o.decay_delay_s, tp + o.decay_delay_s + o.decay_window_s);
+  const double decay = mean_or_nan(f.t_s, smooth, tp + o.decay_delay_s, decay_window_end_s(tp, o));
   out.push_back({"decay_ratio", "1", s.F_peak_smoothed_N > 0.0 ? decay / s.F_peak_smoothed_N : nan});
   out.push_back({"F_second_peak_N", "N", max_over(f.t_s, smooth, tp + o.second_peak_gap_s, t_end - o.summary.late_window_s)});
-  out.push_back({"F_fluct_N", "N", surge_fluctuation_N(f, ta, tp + o.decay_delay_s + o.decay_window_s, o.sensor_noise_sd_N)});
+  out.push_back({"F_fluct_N", "N", surge_fluctuation_N(f, ta, decay_window_end_s(tp, o), o.sensor_noise_sd_N)});
   out.push_back({"F_late_N", "N", s.F_late_N});
   // The load distribution as one number, the height of action of the late load ΣF_i·h_i/ΣF_i:
   // the cells' shares are four correlated numbers that sum to one, and a top cell with 1 % of
@@ -327,8 +330,7 @@ std::vector<double> sensor_sigma(const std::vector<Feature>& obs, const ForceRec
       // error of σ̂_s² itself, read from the n_q quiet samples by a median absolute deviation of
       // first differences (relative s.d. of σ̂² about √(8/n_q): the MAD's efficiency of 37 %,
       // and neighbouring differences sharing a sample).
-      const double tp = value("t_peak_s");
-      const auto [b, e] = surge_samples(rec, value("t_arrival_s"), tp + o.decay_delay_s + o.decay_window_s);
+      const auto [b, e] = surge_samples(rec, value("t_arrival_s"), decay_window_end_s(value("t_peak_s"), o));
       const double n = static_cast<double>(std::max<std::size_t>(e, b + 2) - b - 1);
       const double n_quiet = static_cast<double>(std::max<std::size_t>(samples_before(rec, value("t_arrival_s") - 0.05), 1));
       const double s2 = noise * noise, phi = f.value;
