@@ -44,6 +44,24 @@ double mean_or_nan(const std::vector<double>& t, const std::vector<double>& v, d
 
 double opt(const std::optional<double>& v) { return v ? *v : nan; }
 
+// The probe's mean speed while the surge rises at the barrier, from the arrival to the peak's
+// time (the top's centroid), over the samples holding at least min_probe_particles grains. Why a
+// feature: the speed before arrival is the front's, which basal friction slows about as much as
+// air drag does; behind the front, drag slows the whole body while basal friction, once the flow
+// is deep, hardly does. On flume-A, in σ of Rampart's 25 nominal runs (2.058 ± 0.017 m/s here;
+// LIGGGHTS's seven packings 2.063 ± 0.006 m/s): Rampart's basal friction 0.6 moves the front's
+// speed by −5.1σ and this one by +0.8σ, air drag ×1.4–1.8 by −4.3σ and −3.8σ; LIGGGHTS's basal
+// friction 0.6 (four packings) by −4.5σ and +2.1σ.
+double probe_rise_speed_mps(const ProbeRecord& p, double t_arrival_s, double t_peak_s, const FeatureOptions& o) {
+  if (!std::isfinite(t_arrival_s) || !std::isfinite(t_peak_s) || p.v_mps.size() != p.t_s.size() || p.n_particles.size() != p.t_s.size()) return nan;
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.t_s.size(); ++i) {
+    if (p.t_s[i] >= t_arrival_s && p.t_s[i] <= t_peak_s && p.n_particles[i] >= static_cast<double>(o.summary.min_probe_particles)) sum += p.v_mps[i], ++n;
+  }
+  return n ? sum / static_cast<double>(n) : nan;
+}
+
 // The time the flow stops at the probe: after the probe's top speed (over samples holding at least
 // min_particles grains), the first time its mean speed falls below stop_fraction of that top,
 // linearly interpolated between the samples around the crossing, or the first sample the box holds
@@ -143,6 +161,7 @@ std::vector<Feature> extract_features(const RunRecord& r, const FeatureOptions& 
   out.push_back({"m_retained_kg", "kg", opt(s.m_retained_kg)});
   out.push_back({"v_probe_mps", "m/s", opt(s.v_probe_mps)});
   out.push_back({"h_flow_m", "m", opt(s.h_flow_m)});
+  out.push_back({"v_probe_rise_mps", "m/s", r.probes.empty() ? nan : probe_rise_speed_mps(r.probes.front(), ta, tp, o)});
   // The probe's flow height over the late window: the deposit's thickness upstream of the barrier,
   // which the deposit at the barrier does not give (on flume-A basal friction thins it there where
   // air drag thickens it, while both lower the flow's speed).

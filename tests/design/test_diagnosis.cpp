@@ -60,6 +60,7 @@ TEST_CASE("features of a record: arrival, rise, peaks, decay, late force and the
   CHECK(value(f, "z_action_late_m") == doctest::Approx(0.75 * 0.025 + 0.25 * 0.075));
   CHECK(value(f, "h_deposit_m") == doctest::Approx(0.1));
   CHECK(std::isnan(value(f, "v_probe_mps")));  // no probe
+  CHECK(std::isnan(value(f, "v_probe_rise_mps")));
   CHECK(std::isnan(value(f, "h_probe_late_m")));
   CHECK(std::isnan(value(f, "t_probe_stop_s")));
 }
@@ -121,6 +122,20 @@ TEST_CASE("probe features: the deposit's thickness at the probe over the late wi
   o.grain_diameter_m = 0.005;
   auto f = design::extract_features(r, o);
   CHECK(value(f, "h_probe_late_m") == doctest::Approx(0.05));
+  // The speed while the surge rises, from the arrival (0.511 s) to the peak's centroid: the
+  // samples from 0.55 s at 2 m/s, and after 0.6 s slowing; the lone grain at 5 m/s is not read.
+  const double ta = value(f, "t_arrival_s"), tp = value(f, "t_peak_s");
+  REQUIRE(tp > 0.59);
+  REQUIRE(tp < 0.62);
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < p.t_s.size(); ++i) {
+    if (p.t_s[i] >= 0.55 && p.t_s[i] >= ta && p.t_s[i] <= tp) sum += p.v_mps[i], ++n;
+  }
+  REQUIRE(n >= 6);
+  CHECK(value(f, "v_probe_rise_mps") == doctest::Approx(sum / n));
+  CHECK(value(f, "v_probe_rise_mps") > 1.9);
+  CHECK(value(f, "v_probe_rise_mps") <= 2.0);
   // Read off grains and 10 ms samples: never finer than d/√12 and Δt/√12.
   const auto resolution = [&](const char* name) {
     for (const auto& x : f) {
