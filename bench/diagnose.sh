@@ -11,7 +11,7 @@ out=${BENCH_OUT:-bench-diagnose}
 mkdir -p "$out"
 start=$(date +%s%N)
 "$exe" diagnose flume-a "data/peer/$rec.force.csv" --probe "data/peer/$rec.probe.csv" --observed "data/peer/$rec.observed.json" \
-  --out "$out/$rec${1:+-quick}" --quiet "$@" | grep -E "runs \(|verdict:"
+  --out "$out/$rec${1:+-quick}" --no-run-cache --quiet "$@" | grep -E "runs \(|verdict:"
 end=$(date +%s%N)
 ms=$(( (end - start) / 1000000 ))
 printf 'diagnose %s%s: %d.%03d s wall (%s cores)\n' "$rec" "${1:+ $1}" $((ms / 1000)) $((ms % 1000)) "$(nproc)"

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <sstream>
 #include <thread>
 
@@ -41,7 +43,9 @@ std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
                                                               "candidate and steadies its signature by √seeds");
   add_optional(*sub, "--mechanisms", o->mechanisms, "Comma-separated candidates (default all): rolling_resistance, sidewall_friction, …");
   add_optional(*sub, "--run-cache", o->run_cache, "Folder of finished runs shared between diagnoses of one scenario (reused only by the "
-                                                  "same build)");
+                                                  "same build; default $RAMPART_RUN_CACHE, else $XDG_CACHE_HOME/rampart/runs or "
+                                                  "~/.cache/rampart/runs)");
+  sub->add_flag("--no-run-cache", o->no_run_cache, "Run everything afresh and keep nothing (as RAMPART_RUN_CACHE=off)")->excludes("--run-cache");
   sub->add_option("--threads", o->threads, "Cores for the runs (0: all); results do not depend on it")->check(CLI::Range(0, 1024));
   sub->add_flag("--quick", o->quick, "A first answer: the ensemble and the signatures, candidates ranked, no confirmation, fit or verification runs");
   sub->add_flag("--quiet", o->quiet, "No progress line");
@@ -50,6 +54,36 @@ std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
               "Verdicts: no-significant-mismatch | explained | unexplained. Method: docs/diagnosis.md.\n");
   return o;
 }
+
+namespace {
+
+// Where finished runs are kept: the option, else RAMPART_RUN_CACHE (a folder; "off" or empty:
+// none), else the user's cache folder (XDG base directories). On by default because the ensemble
+// and the signatures do not depend on the recording: a second recording of a scenario costs only
+// its confirmation, fit and verification (docs/diagnosis.md, "Run cache"). A cached run is the
+// run itself, keyed by the build, so it changes no result.
+struct RunCacheChoice {
+  std::optional<std::filesystem::path> folder;
+  std::string source;  // how it was chosen, for messages
+  bool asked = false;  // named by the user (an error if unusable) rather than the default (a warning)
+};
+
+RunCacheChoice choose_run_cache(const DiagnoseOptions& o) {
+  if (o.no_run_cache) return {};
+  if (o.run_cache) return {std::filesystem::path(*o.run_cache), "--run-cache", true};
+  if (const char* env = std::getenv("RAMPART_RUN_CACHE")) {
+    const std::string v = env;
+    if (v.empty() || v == "off") return {};
+    return {std::filesystem::path(v), "RAMPART_RUN_CACHE", true};
+  }
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  if (xdg && std::filesystem::path(xdg).is_absolute()) return {std::filesystem::path(xdg) / "rampart" / "runs", "the default run cache", false};
+  const char* home = std::getenv("HOME");
+  if (home && *home) return {std::filesystem::path(home) / ".cache" / "rampart" / "runs", "the default run cache", false};
+  return {};
+}
+
+}  // namespace
 
 int run_diagnose(const DiagnoseOptions& o) {
   const data::Scenario sc = data::load_scenario(o.scenario);
@@ -81,14 +115,18 @@ int run_diagnose(const DiagnoseOptions& o) {
     std::stringstream ss(*o.mechanisms);
     for (std::string m; std::getline(ss, m, ',');) opts.mechanisms.push_back(m);
   }
-  if (o.run_cache) {
+  const RunCacheChoice cache = choose_run_cache(o);
+  if (cache.folder) {
     std::error_code ec;
-    std::filesystem::create_directories(*o.run_cache, ec);
-    if (ec || !std::filesystem::is_directory(*o.run_cache)) {
-      throw IoError(fmt::format("--run-cache {}: cannot create the folder{}; allowed: a folder that can be created and written",
-                                *o.run_cache, ec ? ": " + ec.message() : std::string()));
+    std::filesystem::create_directories(*cache.folder, ec);
+    if (ec || !std::filesystem::is_directory(*cache.folder)) {
+      const std::string why = fmt::format("{} {}: cannot create the folder{}", cache.source, cache.folder->string(),
+                                          ec ? ": " + ec.message() : std::string());
+      if (cache.asked) throw IoError(why + "; allowed: a folder that can be created and written");
+      std::fprintf(stderr, "rampart diagnose: warning: %s; the runs are made afresh and not kept (--run-cache DIR to choose one)\n", why.c_str());
+    } else {
+      opts.run_cache = *cache.folder;
     }
-    opts.run_cache = std::filesystem::path(*o.run_cache);
   }
   const int cores = cores_to_use(o.threads);
   data::LocalJobRunner runner(cores);

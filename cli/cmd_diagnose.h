@@ -17,6 +17,7 @@ struct DiagnoseOptions {
   int threads = 0;
   bool quick = false;
   bool quiet = false;
+  bool no_run_cache = false;
 };
 
 std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app);

@@ -510,7 +510,11 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
   }
   Runner run{runner, o, out.interval_s, fo, out.runs, out.runs_reused, fnv1a64_hex(sc.text), std::nullopt, "ensemble"};
-  if (o.run_cache) run.cache.emplace(*o.run_cache);
+  if (o.run_cache) {
+    run.cache.emplace(*o.run_cache);
+    out.notes.push_back(fmt::format("run cache: {} (runs kept there and reused by any diagnosis of this scenario text with this build)",
+                                    o.run_cache->string()));
+  }
   run.until = span;
 
   // 1. The noise band: the scenario as it is, several seeds.

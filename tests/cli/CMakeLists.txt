@@ -14,7 +14,9 @@ function(rampart_cli_test name rc regex)
             "-DWORK=${work}" -P ${run})
   # ctest runs two tests on two cores and the diagnoses use two threads: OpenMP workers that
   # spin while they wait would take the core of the test beside them.
-  set_tests_properties(cli:${name} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  # No default run cache: a diagnosis test that names none runs everything, and nothing lands in
+  # the user's cache folder (diagnose-default-run-cache tests the default).
+  set_tests_properties(cli:${name} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive;RAMPART_RUN_CACHE=off")
 endfunction()
 
 # rampart_file_test(NAME FILE REGEX [DEPENDS test...]): FILE, written by an earlier test (named
@@ -277,6 +279,29 @@ rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT d
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-concealed-rolling cli:diagnose-control PROPERTIES FIXTURES_REQUIRED diag_recordings)
 set_tests_properties(cli:diagnose-control PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+# Without --run-cache a diagnosis keeps its runs in the user's cache folder ($XDG_CACHE_HOME/rampart/runs
+# here), and a second diagnosis of the scenario reuses them; --no-run-cache runs afresh; a default
+# folder that cannot be made is a warning (the runs are made and not kept), a named one an error.
+rampart_cli_test(diagnose-default-run-cache 0 "[1-9][0-9]* runs \\(0 reused\\).*verdict: no-significant-mismatch" FRESH xdg-cache
+  PRESENT diag-default-cache/diagnosis.json PRESENT_REGEX "run cache: [^\"]*xdg-cache/rampart/runs"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-default-cache --quick --threads 2 --quiet)
+rampart_cli_test(diagnose-default-run-cache-reused 0 " 0 runs \\([1-9][0-9]* reused\\).*verdict: no-significant-mismatch"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-default-cache-2 --quick --threads 2 --quiet)
+rampart_cli_test(diagnose-no-run-cache 0 "[1-9][0-9]* runs \\(0 reused\\).*verdict: no-significant-mismatch"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-no-cache --quick --no-run-cache --threads 2 --quiet)
+rampart_cli_test(diagnose-default-run-cache-unusable 0 "verdict: no-significant-mismatch.*warning: the default run cache [^ ]*recording-ok.csv/rampart/runs: cannot create the folder.*runs are made afresh and not kept"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-unusable-cache --quick --threads 2 --quiet)
+rampart_cli_test(diagnose-run-cache-both 2 "--run-cache excludes --no-run-cache"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --run-cache c --no-run-cache)
+set_tests_properties(cli:diagnose-default-run-cache cli:diagnose-default-run-cache-reused cli:diagnose-no-run-cache
+  PROPERTIES ENVIRONMENT_MODIFICATION "RAMPART_RUN_CACHE=unset:;XDG_CACHE_HOME=set:${work}/xdg-cache")
+set_tests_properties(cli:diagnose-default-run-cache-unusable
+  PROPERTIES ENVIRONMENT_MODIFICATION "RAMPART_RUN_CACHE=unset:;XDG_CACHE_HOME=set:${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv")
+set_tests_properties(cli:diagnose-default-run-cache cli:diagnose-no-run-cache cli:diagnose-default-run-cache-unusable
+  PROPERTIES FIXTURES_REQUIRED diag_recordings)
+set_tests_properties(cli:diagnose-default-run-cache-reused PROPERTIES FIXTURES_REQUIRED diag_recordings DEPENDS cli:diagnose-default-run-cache)
+set_tests_properties(cli:diagnose-no-run-cache PROPERTIES DEPENDS cli:diagnose-default-run-cache-reused)
+
 # The control recording as a logger armed 0.15 s before the gate opened would have written it: a
 # mismatch of timing alone, said as such with the --gate-time to give, and no mechanism tried;
 # with that --gate-time, no mismatch.
