@@ -287,62 +287,79 @@ struct Runner {
     std::size_t done = 0, hits = 0;
     double fresh_cost = 0.0;
     const std::string build = cache ? RunCache::build_tag() : std::string();
-    std::vector<Job> jobs;
+    // No thread count in the key: the engine's results do not depend on it (docs/engine.md).
+    const auto key_of = [&](const RunJob& in) { return fmt::format("build {} | scenario {} | {} | seed {}", build, scenario_hash, in.label, in.seed); };
+    const auto reruns_allowed = [](const RunJob& in) { return in.retry_unstable ? max_unstable_reruns : 0; };
+    const auto progress = [&] {
+      if (!options.progress) return;
+      const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      options.progress(fmt::format("diagnose: {} {}/{} runs, {:.0f} s", phase, done, jobs_in.size(), w));
+    };
+    const auto fail = [&](std::size_t k, const std::string& message, bool hit) {
+      std::lock_guard lock(m);
+      out.failed[k] = fmt::format("diagnosis run {} (seed {}): {}", jobs_in[k].label, jobs_in[k].seed, message);
+      ++done;
+      hits += hit ? 1 : 0;
+      fresh_cost += hit ? 0.0 : jobs_in[k].cost;
+    };
+    const auto finish = [&](std::size_t k, design::RunRecord rec, bool hit) {
+      rec.force = design::resample_force(rec.force, interval_s);
+      design::keep_until(rec, until.force_s, until.probes_s);
+      std::lock_guard lock(m);
+      out.records[k] = std::move(rec);
+      ++done;
+      hits += hit ? 1 : 0;
+      fresh_cost += hit ? 0.0 : jobs_in[k].cost;
+      progress();
+    };
+    // The runs the cache holds are read first, so that the job runner shares the cores among the
+    // runs to be made only: a batch of one cached and two fresh runs would otherwise run one fresh
+    // run beside the cached one's idle core, and the other after it (LocalJobRunner's tail).
+    std::vector<std::size_t> fresh;
     for (std::size_t k = 0; k < jobs_in.size(); ++k) {
+      const auto& in = jobs_in[k];
+      if (cache) {
+        const std::string key = key_of(in);
+        if (auto rec = cache->load(key)) {
+          finish(k, std::move(*rec), true);
+          continue;
+        }
+        // A run that must not fail is made again, for the engine's own account of it.
+        if (in.may_fail) {
+          if (const auto message = cache->load_failure(key, reruns_allowed(in))) {
+            fail(k, *message, true);
+            continue;
+          }
+        }
+      }
+      fresh.push_back(k);
+    }
+    std::vector<Job> jobs;
+    for (const std::size_t k : fresh) {
       jobs.push_back({fmt::format("{} {}", phase, k), [&, k](int threads) {
                         const auto& in = jobs_in[k];
-                        // No thread count: the engine's results do not depend on it (docs/engine.md).
-                        const std::string key = fmt::format("build {} | scenario {} | {} | seed {}", build, scenario_hash, in.label, in.seed);
-                        const int reruns_allowed = in.retry_unstable ? max_unstable_reruns : 0;
-                        const auto fail = [&](const std::string& message, bool hit) {
+                        RunControl c;
+                        c.stop = options.stop;
+                        const auto rerun = [&](const Instability& e) {
                           std::lock_guard lock(m);
-                          out.failed[k] = fmt::format("diagnosis run {} (seed {}): {}", in.label, in.seed, message);
-                          ++done;
-                          hits += hit ? 1 : 0;
-                          fresh_cost += hit ? 0.0 : in.cost;
+                          reruns.push_back(fmt::format("{} (seed {}) went unstable at a time step of {:.4g} s and was run again at {:.3g} s",
+                                                       in.label, in.seed, e.time_step_s, e.suggested_time_step_s));
                         };
-                        std::optional<design::RunRecord> rec;
-                        if (cache) rec = cache->load(key);
-                        // A run that must not fail is made again, for the engine's own account of it.
-                        if (!rec && cache && in.may_fail) {
-                          if (const auto message = cache->load_failure(key, reruns_allowed)) return fail(*message, true);
-                        }
-                        const bool hit = rec.has_value();
-                        if (!rec) {
-                          RunControl c;
-                          c.stop = options.stop;
-                          const auto rerun = [&](const Instability& e) {
-                            std::lock_guard lock(m);
-                            reruns.push_back(fmt::format("{} (seed {}) went unstable at a time step of {:.4g} s and was run again at {:.3g} s",
-                                                         in.label, in.seed, e.time_step_s, e.suggested_time_step_s));
-                          };
-                          std::optional<RunResult> ran;
-                          try {
-                            ran = run_scenario_rerunning_unstable(in.scenario, in.seed, threads, c, reruns_allowed, rerun);
-                          } catch (const Instability& e) {
-                            if (!in.may_fail) {
-                              throw Instability(fmt::format("diagnosis run {} (seed {}): {}", in.label, in.seed, e.what()), e.time_step_s,
-                                                e.suggested_time_step_s);
-                            }
-                            if (cache) cache->store_failure(key, reruns_allowed, e.what());
-                            return fail(e.what(), false);
+                        std::optional<RunResult> ran;
+                        try {
+                          ran = run_scenario_rerunning_unstable(in.scenario, in.seed, threads, c, reruns_allowed(in), rerun);
+                        } catch (const Instability& e) {
+                          if (!in.may_fail) {
+                            throw Instability(fmt::format("diagnosis run {} (seed {}): {}", in.label, in.seed, e.what()), e.time_step_s,
+                                              e.suggested_time_step_s);
                           }
-                          auto& r = *ran;
-                          if (r.partial) throw InputError("diagnosis interrupted");
-                          if (cache) cache->store(key, r.record);
-                          rec = std::move(r.record);
+                          if (cache) cache->store_failure(key_of(in), reruns_allowed(in), e.what());
+                          return fail(k, e.what(), false);
                         }
-                        rec->force = design::resample_force(rec->force, interval_s);
-                        design::keep_until(*rec, until.force_s, until.probes_s);
-                        std::lock_guard lock(m);
-                        out.records[k] = std::move(*rec);
-                        ++done;
-                        hits += hit ? 1 : 0;
-                        fresh_cost += hit ? 0.0 : in.cost;
-                        if (options.progress) {
-                          const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                          options.progress(fmt::format("diagnose: {} {}/{} runs, {:.0f} s", phase, done, jobs_in.size(), w));
-                        }
+                        auto& r = *ran;
+                        if (r.partial) throw InputError("diagnosis interrupted");
+                        if (cache) cache->store(key_of(in), r.record);
+                        finish(k, std::move(r.record), false);
                       },
                       jobs_in[k].cost});
     }
