@@ -8,7 +8,12 @@
 
 #include <cstdio>
 
+#include <cmath>
+
+#include <fmt/format.h>
 #include <rampart/data/atomic_file.h>
+#include <rampart/data/scenario_run.h>
+#include <rampart/engine/simulation.h>
 
 namespace rampart::cli {
 
@@ -16,6 +21,26 @@ namespace {
 std::atomic<bool> interrupted{false};
 extern "C" void on_sigint(int) { interrupted.store(true); }
 }  // namespace
+
+std::string clock_text(double s) {
+  if (!(s >= 0) || s > 1e6) return "?";
+  const long t = static_cast<long>(s + 0.5);
+  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60) : fmt::format("{}:{:02}", t / 60, t % 60);
+}
+
+RunCost estimate_run_cost(const data::Scenario& sc, std::uint64_t seed, int threads) {
+  const auto sim = engine::Simulation::create(data::build_simulation_spec(sc, seed, threads));
+  RunCost c;
+  c.spheres = sim.particles().size();
+  c.dt_s = sim.time_step_s();
+  c.dt_recommended_s = sim.recommended_time_step_s();
+  c.flow_steps = std::ceil(sc.duration_s / c.dt_s);
+  c.settle_steps_max = sc.settles_first() ? std::ceil(sc.settle.max_time_s / c.dt_s) : 0.0;
+  const double particle_steps = c.flow_steps * static_cast<double>(c.spheres);
+  c.flow_s_one_thread = particle_steps / 5.6e6;
+  c.flow_s_two_threads = particle_steps / 7.3e6;
+  return c;
+}
 
 int cores_to_use(int threads) {
   return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

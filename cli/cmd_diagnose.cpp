@@ -49,6 +49,8 @@ std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Cores for the runs (0: all); results do not depend on it")->check(CLI::Range(0, 1024));
   sub->add_flag("--quick", o->quick, "A first answer: the ensemble and the signatures, candidates ranked, no confirmation, fit or verification runs");
   sub->add_flag("--quiet", o->quiet, "No progress line");
+  sub->add_flag("--dry-run", o->dry_run, "Read the inputs and print the plan: candidates, the runs made whatever the recording, how "
+                                         "many the run cache holds, and the cost; run nothing");
   sub->footer("\nWrites into the output folder: diagnosis.json (verdict, mismatch, candidates, selected, rmse_before_N, rmse_after_N,\n"
               "rmse_floor_N, improvement, summary), diagnosis-force.csv, diagnosis-features.csv, diagnosis-candidates.csv.\n"
               "Verdicts: no-significant-mismatch | explained | unexplained. Method: docs/diagnosis.md.\n");
@@ -81,6 +83,40 @@ RunCacheChoice choose_run_cache(const DiagnoseOptions& o) {
   const char* home = std::getenv("HOME");
   if (home && *home) return {std::filesystem::path(home) / ".cache" / "rampart" / "runs", "the default run cache", false};
   return {};
+}
+
+// --dry-run: what the diagnosis will run and cost, before a run is made. The runs of each stage
+// go two at a time on two cores (one thread each), so the wall is the runs' cost over the cores.
+int print_plan(const data::Scenario& sc, const data::DiagnosisOptions& opts, int cores) {
+  const data::DiagnosisPlan plan = data::plan_diagnosis(sc, opts);
+  const RunCost cost = estimate_run_cost(sc, sc.seed, 1);
+  std::printf("%s: a diagnosis plan (nothing run)\n", sc.name.c_str());
+  for (const auto& n : plan.notes) std::printf("  note: %s\n", n.c_str());
+  reports::TextTable t({"candidate", "sub-model", "parameter", "scenario", "probe", "bounds", "cost of a run"});
+  for (const auto& m : plan.library) {
+    const std::string probe = std::isfinite(m.probe_other) ? fmt::format("{:.4g}, {:.4g}", m.probe, m.probe_other) : fmt::format("{:.4g}", m.probe);
+    t.row({m.name, m.what, m.parameter + (m.unit == "-" ? "" : " (" + m.unit + ")"), fmt::format("{:.4g}", m.nominal), probe,
+           m.discrete ? "off or on" : fmt::format("{:.4g} to {:.4g}", m.lo, m.hi), fmt::format("x{:.3g}", m.cost_factor)});
+  }
+  std::printf("%s", t.str().c_str());
+  const double independent = plan.ensemble_seeds + plan.probe_run_equivalents;
+  const double cached = plan.cached_ensemble + plan.cached_probe_run_equivalents;
+  std::printf("runs whatever the recording: %d ensemble seeds (up to %d while a feature is undecided) and %d probe runs, %.3g "
+              "run-equivalents; in the run cache: %d ensemble seeds and %d probe runs (%s)\n",
+              plan.ensemble_seeds, plan.ensemble_max_seeds, plan.probe_runs, independent, plan.cached_ensemble, plan.cached_probes,
+              opts.run_cache ? opts.run_cache->string().c_str() : "no run cache");
+  std::printf("the least in all, with the confirmation, fit and verification as planned: %d run-equivalents (more where a clump "
+              "candidate is confirmed); the rules that add runs where the recording asks (a longer band, second probe seeds, ties, "
+              "refinement, pairs) took flume-A's LIGGGHTS recordings to 40-90 (docs/diagnosis.md)\n",
+              plan.least_run_equivalents);
+  const double per_run_s = cost.flow_s_one_thread;
+  const double lanes = std::max(1, cores);
+  std::printf("a run: %zu spheres, %.0f flow steps of %.3g s, about %s on one thread; the least in all about %s on %d cores%s\n",
+              cost.spheres, cost.flow_steps, cost.dt_s, clock_text(per_run_s).c_str(),
+              clock_text(plan.least_run_equivalents * per_run_s / lanes).c_str(), cores,
+              cached > 0 ? fmt::format(", {} with the cached runs", clock_text(std::max(0.0, plan.least_run_equivalents - cached) * per_run_s / lanes)).c_str()
+                         : "");
+  return ok;
 }
 
 }  // namespace
@@ -116,7 +152,9 @@ int run_diagnose(const DiagnoseOptions& o) {
     for (std::string m; std::getline(ss, m, ',');) opts.mechanisms.push_back(m);
   }
   const RunCacheChoice cache = choose_run_cache(o);
-  if (cache.folder) {
+  if (cache.folder && o.dry_run) {
+    opts.run_cache = *cache.folder;  // only read: a plan makes no folder
+  } else if (cache.folder) {
     std::error_code ec;
     std::filesystem::create_directories(*cache.folder, ec);
     if (ec || !std::filesystem::is_directory(*cache.folder)) {
@@ -129,6 +167,7 @@ int run_diagnose(const DiagnoseOptions& o) {
     }
   }
   const int cores = cores_to_use(o.threads);
+  if (o.dry_run) return print_plan(sc, opts, cores);
   data::LocalJobRunner runner(cores);
   StopOnInterrupt interrupt;
   opts.stop = interrupt.flag();

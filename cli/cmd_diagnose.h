@@ -18,6 +18,7 @@ struct DiagnoseOptions {
   bool quick = false;
   bool quiet = false;
   bool no_run_cache = false;
+  bool dry_run = false;
 };
 
 std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app);

@@ -20,17 +20,6 @@
 
 namespace rampart::cli {
 
-namespace {
-
-
-std::string clock_text(double s) {
-  if (!(s >= 0) || s > 1e6) return "?";
-  const long t = static_cast<long>(s + 0.5);
-  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60) : fmt::format("{}:{:02}", t / 60, t % 60);
-}
-
-}  // namespace
-
 std::shared_ptr<SimulateOptions> setup_simulate(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   auto* sub = app.add_subcommand("simulate", "Run a flume or slope scenario with the DEM engine and record load cells and probes");
@@ -64,19 +53,14 @@ int run_simulate(const SimulateOptions& o) {
   if (o.snapshot_interval_s) sc.snapshot_interval_s = data::check_positive(*o.snapshot_interval_s, "--snapshots", "s");
   const std::uint64_t seed = o.seed_given ? o.seed : sc.seed;
   if (o.dry_run) {
-    const auto sim = engine::Simulation::create(data::build_simulation_spec(sc, seed, o.threads));
-    const double n = static_cast<double>(sim.particles().size());
-    const double flow_steps = std::ceil(sc.duration_s / sim.time_step_s());
-    const double settle_steps = sc.settles_first() ? std::ceil(sc.settle.max_time_s / sim.time_step_s()) : 0.0;
+    const RunCost c = estimate_run_cost(sc, seed, o.threads);
     std::printf("%s: %zu spheres, time step %.3g s (the engine's automatic step: %.3g s)\n"
                 "flow: %.0f steps = %.3g particle-steps; settling: at most %.0f steps (%.3g s)\n",
-                sc.name.c_str(), sim.particles().size(), sim.time_step_s(), sim.recommended_time_step_s(), flow_steps,
-                flow_steps * n, settle_steps, sc.settle.max_time_s);
-    if (const auto w = data::time_step_warning(sim.time_step_s(), sim.recommended_time_step_s())) std::printf("warning: %s\n", w->c_str());
-    // Measured on the 2-core development machine: flume-A at 5.6 M particle-steps/s on one
-    // thread, 7.3 M on two (docs/benchmarks.md); a rough guide, not a promise.
+                sc.name.c_str(), c.spheres, c.dt_s, c.dt_recommended_s, c.flow_steps, c.flow_steps * static_cast<double>(c.spheres),
+                c.settle_steps_max, sc.settle.max_time_s);
+    if (const auto w = data::time_step_warning(c.dt_s, c.dt_recommended_s)) std::printf("warning: %s\n", w->c_str());
     std::printf("estimated wall time of the flow on this kind of machine: %s (1 thread), %s (2 threads)\n",
-                clock_text(flow_steps * n / 5.6e6).c_str(), clock_text(flow_steps * n / 7.3e6).c_str());
+                clock_text(c.flow_s_one_thread).c_str(), clock_text(c.flow_s_two_threads).c_str());
     return ok;
   }
   const std::filesystem::path dir = o.out ? std::filesystem::path(*o.out) : std::filesystem::path(fmt::format("{}-seed{}", sc.name, seed));

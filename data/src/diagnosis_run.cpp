@@ -257,6 +257,41 @@ constexpr int max_unstable_reruns = 1;
 // Pairs run (step 8): the next second candidate only when the one before was not kept.
 constexpr std::size_t max_pair_trials = 2;
 
+// The library a diagnosis uses: the scenario's (mechanism_library), narrowed to --mechanisms.
+std::vector<Mechanism> library_for(const Scenario& sc, const DiagnosisOptions& o, std::vector<std::string>* notes) {
+  auto lib = mechanism_library(sc, notes);
+  if (!o.mechanisms.empty()) {
+    for (const auto& m : o.mechanisms) {
+      if (std::find(mechanism_names().begin(), mechanism_names().end(), m) == mechanism_names().end()) {
+        throw InputError(fmt::format("--mechanisms {}: unknown mechanism; allowed: {}", m, fmt::join(mechanism_names(), ", ")));
+      }
+    }
+    std::erase_if(lib, [&](const Mechanism& m) { return std::find(o.mechanisms.begin(), o.mechanisms.end(), m.name) == o.mechanisms.end(); });
+  }
+  return lib;
+}
+
+// The runs a diagnosis plans before the recording adds any (the --budget-runs count):
+// ensemble + one probe per library entry + confirmation and fit steps + verification (and its
+// pairs), in scenario-run equivalents, the costliest candidate's factor for the later stages.
+int planned_run_equivalents(const std::vector<Mechanism>& lib, const DiagnosisOptions& o) {
+  double n = o.ensemble_seeds;
+  double worst = 1.0;
+  for (const auto& m : lib) n += m.cost_factor * o.signature_seeds, worst = std::max(worst, m.cost_factor);
+  n += worst * ((o.confirm_candidates + o.fit_evaluations) * (o.signature_seeds + 1) + o.verify_seeds * (o.try_pairs ? 1 + static_cast<double>(max_pair_trials) : 1));
+  return static_cast<int>(std::ceil(n));
+}
+
+// The label of a run with a mechanism applied (the run cache's key names the change by it).
+std::string run_label(const Mechanism& m, double value) { return fmt::format("{} [{}] {} = {:.17g}", m.name, m.what, m.parameter, value); }
+constexpr const char* ensemble_label = "as given";
+
+// The run cache's key of a run: no thread count, as the engine's results do not depend on it
+// (docs/engine.md).
+std::string run_key(const std::string& build, const std::string& scenario_hash, const std::string& label, std::uint64_t seed) {
+  return fmt::format("build {} | scenario {} | {} | seed {}", build, scenario_hash, label, seed);
+}
+
 // Where a recording's force and probe records end (with half a sample's slack), s.
 struct Span {
   double force_s = 0.0, probes_s = 0.0;
@@ -287,8 +322,7 @@ struct Runner {
     std::size_t done = 0, hits = 0;
     double fresh_cost = 0.0;
     const std::string build = cache ? RunCache::build_tag() : std::string();
-    // No thread count in the key: the engine's results do not depend on it (docs/engine.md).
-    const auto key_of = [&](const RunJob& in) { return fmt::format("build {} | scenario {} | {} | seed {}", build, scenario_hash, in.label, in.seed); };
+    const auto key_of = [&](const RunJob& in) { return run_key(build, scenario_hash, in.label, in.seed); };
     const auto reruns_allowed = [](const RunJob& in) { return in.retry_unstable ? max_unstable_reruns : 0; };
     const auto progress = [&] {
       if (!options.progress) return;
@@ -404,6 +438,36 @@ std::vector<std::pair<std::string, double>> named_chi2_terms(const Chi2Terms& te
   return out;
 }
 
+DiagnosisPlan plan_diagnosis(const Scenario& sc, const DiagnosisOptions& o_in) {
+  DiagnosisOptions o = o_in;
+  if (o.quick) o.confirm_candidates = 0, o.fit_evaluations = 0, o.verify_seeds = 0;
+  DiagnosisPlan plan;
+  plan.library = library_for(sc, o, &plan.notes);
+  plan.ensemble_seeds = o.ensemble_seeds;
+  plan.ensemble_max_seeds = std::max(o.ensemble_max_seeds, o.ensemble_seeds);
+  std::optional<RunCache> cache;  // a folder not made yet holds nothing, and a plan makes none
+  if (o.run_cache && std::filesystem::is_directory(*o.run_cache)) cache.emplace(*o.run_cache);
+  const std::string build = cache ? RunCache::build_tag() : std::string(), hash = fnv1a64_hex(sc.text);
+  const auto cached = [&](const std::string& label, int seed_index) {
+    return cache && cache->load(run_key(build, hash, label, o.first_seed + static_cast<std::uint64_t>(seed_index))).has_value();
+  };
+  for (int k = 0; k < o.ensemble_seeds; ++k) plan.cached_ensemble += cached(ensemble_label, k) ? 1 : 0;
+  for (const auto& m : plan.library) {
+    for (const double x : {m.probe, m.probe_other}) {
+      if (!std::isfinite(x)) continue;
+      for (int k = 0; k < o.signature_seeds; ++k) {
+        ++plan.probe_runs;
+        plan.probe_run_equivalents += m.cost_factor;
+        if (cached(run_label(m, x), k)) ++plan.cached_probes, plan.cached_probe_run_equivalents += m.cost_factor;
+      }
+    }
+  }
+  // The stages after the screening at a sphere candidate's cost (a run of the scenario each).
+  plan.least_run_equivalents = static_cast<int>(std::ceil(plan.ensemble_seeds + plan.probe_run_equivalents +
+                                                          (o.confirm_candidates + o.fit_evaluations) * (o.signature_seeds + 1) + o.verify_seeds));
+  return plan;
+}
+
 DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRunner& runner, const DiagnosisOptions& o_in) {
   DiagnosisOptions o = o_in;
   // Quick keeps the ensemble: with 3 seeds the Student-t band is ~19σ wide and hides most
@@ -454,30 +518,13 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     design::keep_until(rec, span.force_s, span.probes_s);
   }
   std::vector<std::string> lib_notes;
-  auto lib = mechanism_library(sc, &lib_notes);
+  auto lib = library_for(sc, o, &lib_notes);
   for (auto& n : lib_notes) out.notes.push_back(n);
   if (sc.time_step_s > 0.0) {  // an explicit step: every run of the diagnosis takes it
     const auto sim = engine::Simulation::create(build_simulation_spec(sc, sc.seed, 1));
     if (const auto w = time_step_warning(sim.time_step_s(), sim.recommended_time_step_s())) out.warnings.push_back("scenario: " + *w);
   }
-  if (!o.mechanisms.empty()) {
-    for (const auto& m : o.mechanisms) {
-      if (std::find(mechanism_names().begin(), mechanism_names().end(), m) == mechanism_names().end()) {
-        throw InputError(fmt::format("--mechanisms {}: unknown mechanism; allowed: {}", m, fmt::join(mechanism_names(), ", ")));
-      }
-    }
-    lib.erase(std::remove_if(lib.begin(), lib.end(),
-                             [&](const Mechanism& m) { return std::find(o.mechanisms.begin(), o.mechanisms.end(), m.name) == o.mechanisms.end(); }),
-              lib.end());
-  }
-  // Budget: ensemble + signatures + fit steps + verification, in scenario-run equivalents.
-  const auto planned = [&] {
-    double n = o.ensemble_seeds;
-    double worst = 1.0;
-    for (const auto& m : lib) n += m.cost_factor * o.signature_seeds, worst = std::max(worst, m.cost_factor);
-    n += worst * ((o.confirm_candidates + o.fit_evaluations) * (o.signature_seeds + 1) + o.verify_seeds * (o.try_pairs ? 1 + static_cast<double>(max_pair_trials) : 1));
-    return static_cast<int>(std::ceil(n));
-  };
+  const auto planned = [&] { return planned_run_equivalents(lib, o); };
   if (o.budget_runs > 0) {
     while (planned() > o.budget_runs && (o.try_pairs || o.fit_evaluations > 1 || o.verify_seeds > 3 || o.confirm_candidates > 1)) {
       if (o.try_pairs) o.try_pairs = false;
@@ -542,7 +589,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   const auto extend_ensemble = [&](int seeds) {
     std::vector<RunJob> jobs;
     for (auto k = static_cast<int>(ens.records.size()); k < seeds; ++k) {
-      jobs.push_back({sc, o.first_seed + static_cast<std::uint64_t>(k), "as given"});
+      jobs.push_back({sc, o.first_seed + static_cast<std::uint64_t>(k), ensemble_label});
     }
     RunSet more = run.run(jobs);
     for (auto& r : more.records) ens.records.push_back(std::move(r));
@@ -1014,7 +1061,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         const auto& mech = lib[q.mechanism];
         mech.apply(s, q.value);
         batch.push_back({std::move(s), o.first_seed + static_cast<std::uint64_t>(k),
-                         fmt::format("{} [{}] {} = {:.17g}", mech.name, mech.what, mech.parameter, q.value), mech.cost_factor, true,
+                         run_label(mech, q.value), mech.cost_factor, true,
                          may_fail});
         where.push_back({q.mechanism, i});
       }

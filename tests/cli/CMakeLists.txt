@@ -301,6 +301,17 @@ set_tests_properties(cli:diagnose-default-run-cache cli:diagnose-no-run-cache cl
   PROPERTIES FIXTURES_REQUIRED diag_recordings)
 set_tests_properties(cli:diagnose-default-run-cache-reused PROPERTIES FIXTURES_REQUIRED diag_recordings DEPENDS cli:diagnose-default-run-cache)
 set_tests_properties(cli:diagnose-no-run-cache PROPERTIES DEPENDS cli:diagnose-default-run-cache-reused)
+# --dry-run reads the inputs, prints the plan and what the run cache holds of it, and runs nothing
+# (the control recordings above stop at the band: their ensembles are cached, no probe is).
+rampart_cli_test(diagnose-dry-run 0 "tiny: a diagnosis plan \\(nothing run\\).*particle_shape .*runs whatever the recording: 5 ensemble seeds \\(up to 15 .*and [1-9][0-9]* probe runs.*no run cache.*a run: 300 spheres"
+  ABSENT diag-dry/diagnosis.json ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-dry --dry-run)
+rampart_cli_test(diagnose-dry-run-cached 0 "in the run cache: 5 ensemble seeds and 0 probe runs .*xdg-cache/rampart/runs.*with the cached runs"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --quick --dry-run)
+rampart_cli_test(diagnose-dry-run-bad-recording 2 "recording-backwards.csv:4:1: t_s 0.002 after 0.003: time must increase strictly"
+  ARGS diagnose ${tiny} ${PROJECT_SOURCE_DIR}/tests/cli/recording-backwards.csv --dry-run)
+set_tests_properties(cli:diagnose-dry-run PROPERTIES FIXTURES_REQUIRED diag_recordings)
+set_tests_properties(cli:diagnose-dry-run-cached PROPERTIES FIXTURES_REQUIRED diag_recordings DEPENDS cli:diagnose-no-run-cache
+  ENVIRONMENT_MODIFICATION "RAMPART_RUN_CACHE=unset:;XDG_CACHE_HOME=set:${work}/xdg-cache")
 
 # The control recording as a logger armed 0.15 s before the gate opened would have written it: a
 # mismatch of timing alone, said as such with the --gate-time to give, and no mechanism tried;

@@ -173,4 +173,21 @@ struct DiagnosisResult {
 DiagnosisResult run_diagnosis(const Scenario& scenario, const Recording& recording, JobRunner& runner,
                               const DiagnosisOptions& options = {});
 
+// What a diagnosis of this scenario runs before the recording decides anything, and how much of
+// it the run cache already holds (`rampart diagnose --dry-run`): the library (after
+// --mechanisms), the ensemble's first seeds and every entry's first probe; and the least it runs
+// in all, with the confirmation, fit and verification as planned at a sphere candidate's cost
+// (a clump candidate's runs cost its factor each). The
+// rules that add runs where the recording asks for them (a longer band, second probe seeds, ties,
+// refinement, pairs) come on top: docs/diagnosis.md.
+struct DiagnosisPlan {
+  std::vector<Mechanism> library;
+  std::vector<std::string> notes;  // mechanisms left out of the library, and why
+  int ensemble_seeds = 0, ensemble_max_seeds = 0, cached_ensemble = 0;
+  int probe_runs = 0, cached_probes = 0;
+  double probe_run_equivalents = 0.0, cached_probe_run_equivalents = 0.0;  // weighted by each run's cost factor
+  int least_run_equivalents = 0;
+};
+DiagnosisPlan plan_diagnosis(const Scenario& scenario, const DiagnosisOptions& options = {});
+
 }  // namespace rampart::data
