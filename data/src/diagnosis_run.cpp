@@ -309,6 +309,15 @@ struct Runner {
   std::string phase;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   std::vector<std::string> reruns{};  // a note for each candidate run taken again at a smaller step
+  // Per stage, in the order first met: its fresh run-equivalents, cache hits and wall time — where
+  // a diagnosis's cost went (a note at its end).
+  struct StageCost {
+    std::string phase;
+    double fresh = 0.0;
+    int hits = 0;
+    double wall_s = 0.0;
+  };
+  std::vector<StageCost> stages{};
   // Each run's records are read up to the recording's ends (none given: whole).
   Span until{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
 
@@ -397,9 +406,14 @@ struct Runner {
                       },
                       jobs_in[k].cost});
     }
+    const auto t_batch = std::chrono::steady_clock::now();
     runner.run_all(jobs);
     runs += static_cast<int>(std::ceil(fresh_cost - 1e-9));
     reused += static_cast<int>(hits);
+    auto stage = std::find_if(stages.begin(), stages.end(), [&](const StageCost& c) { return c.phase == phase; });
+    if (stage == stages.end()) stage = stages.insert(stages.end(), StageCost{phase});
+    stage->fresh += fresh_cost, stage->hits += static_cast<int>(hits);
+    stage->wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_batch).count();
     for (std::size_t k = 0; k < out.records.size(); ++k) {
       const auto& r = out.records[k];
       out.features.push_back(out.failed[k].empty() ? design::extract_features(r, features) : std::vector<design::Feature>{});
@@ -751,6 +765,9 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     for (auto& c : out.candidates) c.confirmed_chi2_terms = terms_of(c);
     for (const auto& r : run.reruns) out.notes.push_back("unstable run: " + r);
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<std::string> cost;
+    for (const auto& c : run.stages) cost.push_back(fmt::format("{} {:.3g} fresh + {} cached ({:.0f} s)", c.phase, c.fresh, c.hits, c.wall_s));
+    out.notes.push_back(fmt::format("runs by stage, in run-equivalents: {}; {:.0f} s in all", fmt::join(cost, ", "), out.wall_s));
     return out;
   };
   const auto where_text = [&] {
