@@ -271,6 +271,21 @@ std::vector<Mechanism> library_for(const Scenario& sc, const DiagnosisOptions& o
   return lib;
 }
 
+// The options as a diagnosis runs them. Quick keeps the ensemble: with 3 seeds the Student-t
+// band is ~19σ wide and hides most mismatches (5 seeds: ~6.6σ); it saves the confirmation, fit
+// and verification runs.
+DiagnosisOptions as_run(DiagnosisOptions o) {
+  if (o.quick) o.confirm_candidates = 0, o.fit_evaluations = 0, o.verify_seeds = 0;
+  return o;
+}
+
+// A library entry's probe values: its probe, and the other side's for a parameter the scenario has.
+std::vector<double> probe_values(const Mechanism& m) {
+  std::vector<double> v{m.probe};
+  if (std::isfinite(m.probe_other)) v.push_back(m.probe_other);
+  return v;
+}
+
 // The runs a diagnosis plans before the recording adds any (the --budget-runs count):
 // ensemble + one probe per library entry + confirmation and fit steps + verification (and its
 // pairs), in scenario-run equivalents, the costliest candidate's factor for the later stages.
@@ -453,8 +468,7 @@ std::vector<std::pair<std::string, double>> named_chi2_terms(const Chi2Terms& te
 }
 
 DiagnosisPlan plan_diagnosis(const Scenario& sc, const DiagnosisOptions& o_in) {
-  DiagnosisOptions o = o_in;
-  if (o.quick) o.confirm_candidates = 0, o.fit_evaluations = 0, o.verify_seeds = 0;
+  const DiagnosisOptions o = as_run(o_in);
   DiagnosisPlan plan;
   plan.library = library_for(sc, o, &plan.notes);
   plan.ensemble_seeds = o.ensemble_seeds;
@@ -467,8 +481,7 @@ DiagnosisPlan plan_diagnosis(const Scenario& sc, const DiagnosisOptions& o_in) {
   };
   for (int k = 0; k < o.ensemble_seeds; ++k) plan.cached_ensemble += cached(ensemble_label, k) ? 1 : 0;
   for (const auto& m : plan.library) {
-    for (const double x : {m.probe, m.probe_other}) {
-      if (!std::isfinite(x)) continue;
+    for (const double x : probe_values(m)) {
       for (int k = 0; k < o.signature_seeds; ++k) {
         ++plan.probe_runs;
         plan.probe_run_equivalents += m.cost_factor;
@@ -483,10 +496,7 @@ DiagnosisPlan plan_diagnosis(const Scenario& sc, const DiagnosisOptions& o_in) {
 }
 
 DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRunner& runner, const DiagnosisOptions& o_in) {
-  DiagnosisOptions o = o_in;
-  // Quick keeps the ensemble: with 3 seeds the Student-t band is ~19σ wide and hides most
-  // mismatches (5 seeds: ~6.6σ); it saves the confirmation, fit and verification runs.
-  if (o.quick) o.confirm_candidates = 0, o.fit_evaluations = 0, o.verify_seeds = 0;
+  DiagnosisOptions o = as_run(o_in);
   if (o.ensemble_seeds < 2) throw InputError(fmt::format("ensemble of {} seeds: allowed: at least 2 (the issue asks for 5)", o.ensemble_seeds));
   const auto t0 = std::chrono::steady_clock::now();
   DiagnosisResult out;
@@ -1162,8 +1172,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   };
   std::vector<Variant> variants;
   for (std::size_t m = 0; m < lib.size(); ++m) {
-    variants.push_back({m, lib[m].probe});
-    if (std::isfinite(lib[m].probe_other)) variants.push_back({m, lib[m].probe_other});
+    for (const double x : probe_values(lib[m])) variants.push_back({m, x});
   }
   // A probe the engine cannot run (RunJob::may_fail) is left out with a warning; the rest go on.
   const auto drop_unrun = [&](std::vector<Variant>& vs) {

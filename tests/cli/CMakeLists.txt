@@ -291,6 +291,10 @@ rampart_cli_test(diagnose-no-run-cache 0 "[1-9][0-9]* runs \\(0 reused\\).*verdi
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-no-cache --quick --no-run-cache --threads 2 --quiet)
 rampart_cli_test(diagnose-default-run-cache-unusable 0 "verdict: no-significant-mismatch.*warning: the default run cache [^ ]*recording-ok.csv/rampart/runs: cannot create the folder.*runs are made afresh and not kept"
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-unusable-cache --quick --threads 2 --quiet)
+rampart_cli_test(diagnose-run-cache-env-unusable 3 "RAMPART_RUN_CACHE [^ ]*recording-ok.csv/cache: cannot create the folder.*allowed: a folder that can be created and written"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --quick)
+set_tests_properties(cli:diagnose-run-cache-env-unusable PROPERTIES FIXTURES_REQUIRED diag_recordings
+  ENVIRONMENT_MODIFICATION "RAMPART_RUN_CACHE=set:${PROJECT_SOURCE_DIR}/tests/cli/recording-ok.csv/cache")
 rampart_cli_test(diagnose-run-cache-both 2 "--run-cache excludes --no-run-cache"
   ARGS diagnose ${tiny} diag-rec-control/force.csv --run-cache c --no-run-cache)
 set_tests_properties(cli:diagnose-default-run-cache cli:diagnose-default-run-cache-reused cli:diagnose-no-run-cache
