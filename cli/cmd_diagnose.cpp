@@ -45,7 +45,12 @@ std::shared_ptr<DiagnoseOptions> setup_diagnose(CLI::App& app) {
   add_optional(*sub, "--run-cache", o->run_cache, "Folder of finished runs shared between diagnoses of one scenario (reused only by the "
                                                   "same build; default $RAMPART_RUN_CACHE, else $XDG_CACHE_HOME/rampart/runs or "
                                                   "~/.cache/rampart/runs)");
-  sub->add_flag("--no-run-cache", o->no_run_cache, "Run everything afresh and keep nothing (as RAMPART_RUN_CACHE=off)")->excludes("--run-cache");
+  add_optional(*sub, "--run-cache-max-mb", o->run_cache_max_mb, "Most megabytes the run cache keeps: when a diagnosis ends, the least "
+                                                                "recently used runs beyond it are removed (default "
+                                                                "$RAMPART_RUN_CACHE_MAX_MB, else 2000; a flume-A run is about 0.2 MB)");
+  sub->add_flag("--no-run-cache", o->no_run_cache, "Run everything afresh and keep nothing (as RAMPART_RUN_CACHE=off)")
+      ->excludes("--run-cache")
+      ->excludes("--run-cache-max-mb");
   sub->add_option("--threads", o->threads, "Cores for the runs (0: all); results do not depend on it")->check(CLI::Range(0, 1024));
   sub->add_flag("--quick", o->quick, "A first answer: the ensemble and the signatures, candidates ranked, no confirmation, fit or verification runs");
   sub->add_flag("--quiet", o->quiet, "No progress line");
@@ -83,6 +88,29 @@ RunCacheChoice choose_run_cache(const DiagnoseOptions& o) {
   const char* home = std::getenv("HOME");
   if (home && *home) return {std::filesystem::path(home) / ".cache" / "rampart" / "runs", "the default run cache", false};
   return {};
+}
+
+// The run cache's cap: the option, else RAMPART_RUN_CACHE_MAX_MB, else 2000 MB (about 10 000 flume-A
+// runs, some 200 diagnoses' fresh runs). A cap, because the cache is on by default and the runs of
+// every older build stay there, never hit again.
+std::uintmax_t run_cache_cap_bytes(const DiagnoseOptions& o) {
+  constexpr double default_mb = 2000.0, max_mb = 1e9, mb = 1e6;  // SI megabytes
+  const auto bytes = [&](double v) { return static_cast<std::uintmax_t>(std::llround(v * mb)); };
+  if (o.run_cache_max_mb) {
+    const double v = data::check_positive(*o.run_cache_max_mb, "--run-cache-max-mb", "MB");
+    if (v > max_mb) throw InputError(fmt::format("--run-cache-max-mb {}: allowed: at most {:g} MB", v, max_mb));
+    return bytes(v);
+  }
+  const char* env = std::getenv("RAMPART_RUN_CACHE_MAX_MB");
+  if (!env || !*env) return bytes(default_mb);
+  char* end = nullptr;
+  const double v = std::strtod(env, &end);
+  if (end == env || *end != '\0' || !std::isfinite(v) || v <= 0.0 || v > max_mb) {
+    throw InputError(fmt::format("RAMPART_RUN_CACHE_MAX_MB = \"{}\": not a size in MB; allowed: a number above 0 and at most {:g} "
+                                 "(megabytes), or unset for the default {:g}",
+                                 env, max_mb, default_mb));
+  }
+  return bytes(v);
 }
 
 // --dry-run: what the diagnosis will run and cost, before a run is made. The runs of each stage
@@ -152,6 +180,7 @@ int run_diagnose(const DiagnoseOptions& o) {
     for (std::string m; std::getline(ss, m, ',');) opts.mechanisms.push_back(m);
   }
   const RunCacheChoice cache = choose_run_cache(o);
+  if (cache.folder) opts.run_cache_max_bytes = run_cache_cap_bytes(o);  // before the folder is made: a bad cap leaves nothing
   if (cache.folder && o.dry_run) {
     opts.run_cache = *cache.folder;  // only read: a plan makes no folder
   } else if (cache.folder) {

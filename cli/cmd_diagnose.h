@@ -14,6 +14,7 @@ struct DiagnoseOptions {
   std::optional<double> max_seeds;
   std::optional<double> signature_seeds;
   std::optional<double> gate_time_s;
+  std::optional<double> run_cache_max_mb;
   int threads = 0;
   bool quick = false;
   bool quiet = false;

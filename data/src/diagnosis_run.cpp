@@ -477,7 +477,7 @@ DiagnosisPlan plan_diagnosis(const Scenario& sc, const DiagnosisOptions& o_in) {
   if (o.run_cache && std::filesystem::is_directory(*o.run_cache)) cache.emplace(*o.run_cache);
   const std::string build = cache ? RunCache::build_tag() : std::string(), hash = fnv1a64_hex(sc.text);
   const auto cached = [&](const std::string& label, int seed_index) {
-    return cache && cache->load(run_key(build, hash, label, o.first_seed + static_cast<std::uint64_t>(seed_index))).has_value();
+    return cache && cache->contains(run_key(build, hash, label, o.first_seed + static_cast<std::uint64_t>(seed_index)));
   };
   for (int k = 0; k < o.ensemble_seeds; ++k) plan.cached_ensemble += cached(ensemble_label, k) ? 1 : 0;
   for (const auto& m : plan.library) {
@@ -774,6 +774,15 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
   const auto finish = [&] {
     for (auto& c : out.candidates) c.confirmed_chi2_terms = terms_of(c);
     for (const auto& r : run.reruns) out.notes.push_back("unstable run: " + r);
+    if (run.cache && o.run_cache_max_bytes) {
+      const auto p = run.cache->prune(*o.run_cache_max_bytes);
+      constexpr double mb = 1e6;  // SI megabytes, as --run-cache-max-mb
+      out.notes.push_back(fmt::format("run cache: {} entries, {:.1f} MB against a cap of {:.4g} MB{}", p.entries - p.removed,
+                                      static_cast<double>(p.bytes_after) / mb, static_cast<double>(*o.run_cache_max_bytes) / mb,
+                                      p.removed ? fmt::format("; {} least recently used removed ({:.1f} MB)", p.removed,
+                                                              static_cast<double>(p.bytes_before - p.bytes_after) / mb)
+                                                : std::string()));
+    }
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::vector<std::string> cost;
     for (const auto& c : run.stages) cost.push_back(fmt::format("{} {:.3g} fresh + {} cached ({:.0f} s)", c.phase, c.fresh, c.hits, c.wall_s));

@@ -1,7 +1,10 @@
 #include <rampart/data/run_cache.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -61,6 +64,19 @@ std::optional<json> read_entry(const std::filesystem::path& dir, const std::stri
   return j;
 }
 
+// Marks an entry used for prune(): its modification time is set to now (a filesystem mounted
+// noatime keeps no access times). Best effort: an entry that cannot be touched is only pruned sooner.
+void mark_used(const std::filesystem::path& dir, const std::string& key) {
+  std::error_code ec;
+  std::filesystem::last_write_time(entry_path(dir, key), std::filesystem::file_time_type::clock::now(), ec);
+}
+
+// An entry's file name: 16 hex digits and .json (entry_path), nothing else in the folder.
+bool is_entry_name(const std::string& name) {
+  if (name.size() != 21 || name.substr(16) != ".json") return false;
+  return std::all_of(name.begin(), name.begin() + 16, [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+}
+
 }  // namespace
 
 RunCache::RunCache(std::filesystem::path dir) : dir_(std::move(dir)) {
@@ -83,6 +99,7 @@ std::string RunCache::build_tag() {
 std::optional<design::RunRecord> RunCache::load(const std::string& key) const {
   const auto found = read_entry(dir_, key);
   if (!found || !found->contains("force")) return std::nullopt;  // none, or a failed run's entry
+  mark_used(dir_, key);
   const json& j = *found;
   design::RunRecord r;
   const auto& f = j.at("force");
@@ -108,6 +125,42 @@ std::optional<design::RunRecord> RunCache::load(const std::string& key) const {
   r.g_mps2 = j.at("g_mps2").get<double>();
   r.barrier_width_m = j.at("barrier_width_m").get<double>();
   return r;
+}
+
+bool RunCache::contains(const std::string& key) const {
+  const auto found = read_entry(dir_, key);
+  return found && found->contains("force");
+}
+
+RunCache::PruneResult RunCache::prune(std::uintmax_t max_bytes) const {
+  struct Entry {
+    std::filesystem::path path;
+    std::uintmax_t bytes;
+    std::filesystem::file_time_type used;
+  };
+  std::vector<Entry> entries;
+  PruneResult out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir_, ec)) {
+    std::error_code fe;
+    if (!e.is_regular_file(fe) || !is_entry_name(e.path().filename().string())) continue;
+    const auto bytes = e.file_size(fe);
+    if (fe) continue;
+    const auto used = e.last_write_time(fe);
+    if (fe) continue;
+    entries.push_back({e.path(), bytes, used});
+    out.bytes_before += bytes;
+  }
+  out.entries = entries.size();
+  out.bytes_after = out.bytes_before;
+  if (out.bytes_before <= max_bytes) return out;
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.used < b.used; });
+  for (const auto& e : entries) {
+    if (out.bytes_after <= max_bytes) break;
+    std::error_code re;
+    if (std::filesystem::remove(e.path, re)) ++out.removed, out.bytes_after -= e.bytes;
+  }
+  return out;
 }
 
 void RunCache::store(const std::string& key, const design::RunRecord& r) const {
@@ -147,6 +200,7 @@ void RunCache::store_failure(const std::string& key, int reruns, const std::stri
 std::optional<std::string> RunCache::load_failure(const std::string& key, int reruns) const {
   const auto found = read_entry(dir_, key);
   if (!found || !found->contains("failed") || found->value("reruns", -1) < reruns) return std::nullopt;
+  mark_used(dir_, key);
   return found->at("failed").get<std::string>();
 }
 

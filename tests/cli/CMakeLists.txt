@@ -305,6 +305,21 @@ set_tests_properties(cli:diagnose-default-run-cache cli:diagnose-no-run-cache cl
   PROPERTIES FIXTURES_REQUIRED diag_recordings)
 set_tests_properties(cli:diagnose-default-run-cache-reused PROPERTIES FIXTURES_REQUIRED diag_recordings DEPENDS cli:diagnose-default-run-cache)
 set_tests_properties(cli:diagnose-no-run-cache PROPERTIES DEPENDS cli:diagnose-default-run-cache-reused)
+# The run cache is kept under its cap (--run-cache-max-mb, RAMPART_RUN_CACHE_MAX_MB, 2000 MB) when a
+# diagnosis ends, the least recently used runs removed first: a cap below one run's entry leaves none.
+rampart_cli_test(diagnose-run-cache-pruned 0 "verdict: no-significant-mismatch" FRESH diag-cache-pruned
+  PRESENT diag-pruned/diagnosis.json PRESENT_REGEX "run cache: 0 entries, 0.0 MB against a cap of 0.0001 MB; [1-9][0-9]* least recently used removed"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-pruned --quick --threads 2 --quiet --run-cache diag-cache-pruned
+       --run-cache-max-mb 0.0001)
+rampart_cli_test(diagnose-run-cache-cap-env-bad 2 "RAMPART_RUN_CACHE_MAX_MB = \"lots\": not a size in MB; allowed: a number above 0"
+  ABSENT diag-cache-cap-bad ARGS diagnose ${tiny} diag-rec-control/force.csv --quick --run-cache diag-cache-cap-bad)
+set_tests_properties(cli:diagnose-run-cache-cap-env-bad PROPERTIES ENVIRONMENT_MODIFICATION "RAMPART_RUN_CACHE_MAX_MB=set:lots")
+rampart_cli_test(diagnose-run-cache-cap-zero 2 "--run-cache-max-mb 0: must be a finite number > 0 MB" ABSENT diag-cache-cap-zero
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --quick --run-cache diag-cache-cap-zero --run-cache-max-mb 0)
+rampart_cli_test(diagnose-run-cache-cap-without-cache 2 "--run-cache-max-mb excludes --no-run-cache"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --no-run-cache --run-cache-max-mb 10)
+set_tests_properties(cli:diagnose-run-cache-pruned cli:diagnose-run-cache-cap-env-bad cli:diagnose-run-cache-cap-zero
+  cli:diagnose-run-cache-cap-without-cache PROPERTIES FIXTURES_REQUIRED diag_recordings)
 # --dry-run reads the inputs, prints the plan and what the run cache holds of it, and runs nothing
 # (the control recordings above stop at the band: their ensembles are cached, no probe is).
 rampart_cli_test(diagnose-dry-run 0 "tiny: a diagnosis plan \\(nothing run\\).*particle_shape .*runs whatever the recording: 5 ensemble seeds \\(up to 15 .*and [1-9][0-9]* probe runs.*no run cache.*a run: 300 spheres"

@@ -1,6 +1,12 @@
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <doctest/doctest.h>
 #include <rampart/data/run_cache.h>
@@ -69,5 +75,50 @@ TEST_CASE("a failed run is kept with its message, found only by a diagnosis that
   cache.store(key, r);  // made after all, with more reruns: the record replaces the failure
   CHECK(cache.load(key));
   CHECK_FALSE(cache.load_failure(key, 0));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("prune keeps the folder under its cap by removing the least recently used entries, a load marking one used") {
+  const auto dir = fs::temp_directory_path() / "rampart-run-cache-prune-test";
+  fs::remove_all(dir);
+  const data::RunCache cache(dir);
+  design::RunRecord r;
+  r.force.t_s = {0.001, 0.002};
+  r.force.total_N = {0.5, 1.5};
+  const std::vector<std::string> keys{"k | seed 1", "k | seed 2", "k | seed 3"};
+  for (const auto& k : keys) cache.store(k, r);
+  // Stored one after another, then aged so that seed 1 is the oldest; a load makes seed 1 the newest.
+  const auto now = fs::file_time_type::clock::now();
+  int age_s = 300;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    fs::last_write_time(e.path(), now - std::chrono::seconds(age_s));
+    age_s -= 100;
+  }
+  std::vector<std::pair<fs::file_time_type, std::string>> by_age;
+  for (const auto& k : keys) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().filename().string() == data::fnv1a64_hex(k) + ".json") by_age.emplace_back(fs::last_write_time(e.path()), k);
+    }
+  }
+  std::sort(by_age.begin(), by_age.end());
+  REQUIRE(by_age.size() == 3);
+  const std::string oldest = by_age[0].second, middle = by_age[1].second, newest = by_age[2].second;
+  CHECK(cache.contains(oldest));  // contains does not mark it used
+  std::ofstream(dir / "notes.txt") << "not an entry: never removed, not counted\n";
+
+  const auto all = cache.prune(std::numeric_limits<std::uintmax_t>::max());
+  CHECK(all.entries == 3);
+  CHECK(all.removed == 0);
+  const std::uintmax_t one = all.bytes_before / 3;
+  CHECK(all.bytes_before == 3 * one);  // three entries of one record, the same size
+
+  REQUIRE(cache.load(oldest));  // now the most recently used
+  const auto p = cache.prune(2 * one);
+  CHECK(p.removed == 1);
+  CHECK(p.bytes_after == 2 * one);
+  CHECK(cache.contains(oldest));
+  CHECK_FALSE(cache.contains(middle));  // the least recently used once the oldest was loaded
+  CHECK(cache.contains(newest));
+  CHECK(fs::exists(dir / "notes.txt"));
   fs::remove_all(dir);
 }

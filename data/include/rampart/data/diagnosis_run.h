@@ -5,6 +5,7 @@
 // its parameter fitted with a bounded surrogate search → re-run and before/after. Every run is
 // a job on the JobRunner; the numbers are design/diagnosis.h.
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -61,6 +62,9 @@ struct DiagnosisOptions {
   int budget_runs = 0;        // 0: as the options above; else the most runs (scenario-run equivalents)
   std::vector<std::string> mechanisms;  // empty: the whole library
   std::optional<std::filesystem::path> run_cache;  // a folder of runs shared between diagnoses (run_cache.h)
+  // Pruned to this size when the diagnosis ends, least recently used first (RunCache::prune);
+  // unset: never. About 0.2 MB a flume-A run.
+  std::optional<std::uintmax_t> run_cache_max_bytes;
   std::function<void(const std::string&)> progress;
   const std::atomic<bool>* stop = nullptr;
 };

@@ -5,7 +5,9 @@
 // that decides it: the scenario text, the mechanism and value applied, the seed and the build
 // (not the thread count, on which the engine's results do not depend). The build tag is the
 // running executable's size and modification time, so a rebuilt Rampart never reuses the runs
-// of another build.
+// of another build, and the entries of an old build are never hit again: prune() keeps the folder
+// under a size by removing the least recently used (load() marks an entry used).
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -24,6 +26,8 @@ class RunCache {
   // The cached record under this key, if one was stored (the key is kept in the file and
   // compared, so a hash collision is a miss, not a wrong run).
   std::optional<design::RunRecord> load(const std::string& key) const;
+  // Whether a record is stored under this key, without marking it used (a plan's count).
+  bool contains(const std::string& key) const;
   void store(const std::string& key, const design::RunRecord& record) const;
   // A run that could not be made (it went unstable after `reruns` reruns at smaller steps) is
   // kept too, with the engine's message, so that the next diagnosis does not pay for it again.
@@ -32,6 +36,14 @@ class RunCache {
   void store_failure(const std::string& key, int reruns, const std::string& message) const;
   std::optional<std::string> load_failure(const std::string& key, int reruns) const;
   const std::filesystem::path& dir() const { return dir_; }
+  // Removes entries, least recently used first, until the folder's entries take at most
+  // `max_bytes`. Another diagnosis reading an entry as it goes runs it afresh, so sharing the
+  // folder stays safe. Files that are not entries are left alone.
+  struct PruneResult {
+    std::size_t entries = 0, removed = 0;
+    std::uintmax_t bytes_before = 0, bytes_after = 0;
+  };
+  PruneResult prune(std::uintmax_t max_bytes) const;
   // Size and modification time of the running executable ("unknown" where it cannot be read).
   static std::string build_tag();
 
