@@ -744,21 +744,28 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
     out.rmse_before_aligned_N = design::rmse(a, b);
   }
-  std::vector<design::Channel> channels{{"total", out.recording_N, ens.totals}};
-  if (rec_in.has_cells) {
-    for (int c = 0; c < cells; ++c) {
-      design::Channel ch{fmt::format("cell{}", c + 1), rec.force.cell_N[static_cast<std::size_t>(c)], {}};
-      for (const auto& run_cells : ens.cells) ch.seeds.push_back(run_cells[static_cast<std::size_t>(c)]);
-      channels.push_back(std::move(ch));
+  const auto locate = [&] {
+    std::vector<design::Channel> channels{{"total", out.recording_N, ens.totals}};
+    if (rec_in.has_cells) {
+      for (int c = 0; c < cells; ++c) {
+        design::Channel ch{fmt::format("cell{}", c + 1), rec.force.cell_N[static_cast<std::size_t>(c)], {}};
+        for (const auto& run_cells : ens.cells) ch.seeds.push_back(run_cells[static_cast<std::size_t>(c)]);
+        channels.push_back(std::move(ch));
+      }
     }
-  }
-  out.windows = design::locate_windows(out.t_s, channels, o.window_s, out.noise_sd_N, o.window_threshold);
+    out.windows = design::locate_windows(out.t_s, channels, o.window_s, out.noise_sd_N, o.window_threshold);
+  };
+  locate();
 
   std::vector<const design::FeatureDeviation*> significant;
-  for (const auto& d : out.before) {
-    if (d.significant) significant.push_back(&d);
-  }
-  std::sort(significant.begin(), significant.end(), [](auto* a, auto* b) { return std::abs(a->z) > std::abs(b->z); });
+  const auto find_significant = [&] {
+    significant.clear();
+    for (const auto& d : out.before) {
+      if (d.significant) significant.push_back(&d);
+    }
+    std::sort(significant.begin(), significant.end(), [](auto* a, auto* b) { return std::abs(a->z) > std::abs(b->z); });
+  };
+  find_significant();
   // Every χ² a point was scored with (chi2_at), split into its terms: a candidate's confirmed χ²
   // is reported with the split that gave it, so that a reader sees which features or which part
   // of the force history decided between candidates.
@@ -1806,6 +1813,80 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
   }
   if (!explains) {
+    // A mismatch that no candidate explains rests on the deviations alone, with no mechanism's
+    // signature behind them; one lone feature beyond its own gate is then what the largest of the
+    // m features compared reaches by chance about m times as often as one feature does. The LIGGGHTS
+    // control of packing 104 (no concealed effect): F_peak_20ms_N at +3.77σ beyond the 15-seed gate
+    // of 3.64σ, no candidate reducing χ² by more than 4 — `unexplained`. So a lone deviation counts
+    // only beyond the family-wise gate (design::family_wise_t_threshold: 5.1σ for 16 features and
+    // 15 seeds), and is undecided inside it while the band can grow, as in step 1.
+    const auto gating_features = [&] {
+      int m = 0;
+      for (const auto& d : out.before) m += d.gates && std::isfinite(d.z) ? 1 : 0;
+      return m;
+    };
+    const auto family_gate = [&] {
+      return design::family_wise_t_threshold(o.z_threshold, gating_features(), static_cast<double>(ens.records.size()) - 1.0);
+    };
+    const auto lone = [&]() -> const design::FeatureDeviation* {
+      if (out.history.significant || significant.size() != 1) return nullptr;
+      return std::abs(significant.front()->z) < family_gate() ? significant.front() : nullptr;
+    };
+    if (const auto* first = lone()) {
+      const std::string was = fmt::format("{} at {:+.2f}σ (its gate {:.3g}σ, the family-wise {:.3g}σ, {} seeds)", first->name, first->z,
+                                          design::student_t_threshold(o.z_threshold, static_cast<double>(ens.records.size()) - 1.0),
+                                          family_gate(), ens.records.size());
+      const int had = static_cast<int>(ens.records.size());
+      run.phase = "ensemble";
+      while (static_cast<int>(ens.records.size()) < o.ensemble_max_seeds && lone()) {
+        extend_ensemble(std::min(o.ensemble_max_seeds, static_cast<int>(ens.records.size()) + o.ensemble_seeds));
+        update_history();
+        find_significant();
+      }
+      const int now = static_cast<int>(ens.records.size());
+      if (now > had) {
+        out.ensemble_seeds = now;
+        const auto mean = design::mean_series(ens.totals);
+        const std::size_t m = std::min(rec.force.total_N.size(), mean.size());
+        out.t_s.assign(rec.force.t_s.begin(), rec.force.t_s.begin() + static_cast<std::ptrdiff_t>(m));
+        out.recording_N.assign(rec.force.total_N.begin(), rec.force.total_N.begin() + static_cast<std::ptrdiff_t>(m));
+        out.before_mean_N.assign(mean.begin(), mean.begin() + static_cast<std::ptrdiff_t>(m));
+        locate();
+        out.notes.push_back(fmt::format("a lone deviation no candidate explains, {}, is undecided inside the family-wise gate: the "
+                                        "ensemble is extended from {} to {} seeds (--max-seeds {})",
+                                        was, had, now, o.ensemble_max_seeds));
+      }
+      const auto* still = lone();
+      if (still || (significant.empty() && !out.history.significant)) {
+        const auto& best = out.candidates;
+        const std::string best_text =
+            best.empty() ? std::string("no candidate was screened")
+                         : fmt::format("no candidate explains it (the best, {}, reduces χ² by only {:.3g}; 9 would be a 3σ effect)",
+                                       best.front().mechanism,
+                                       best.front().confirmed_chi2 ? out.chi2_nominal - *best.front().confirmed_chi2 : best.front().delta_chi2);
+        if (still) {
+          out.warnings.push_back(fmt::format("{} lies at {:+.2f}σ, beyond its own gate but inside the family-wise one: taken as chance "
+                                             "among {} features; if it matters, test it with more seeds (--max-seeds)",
+                                             still->name, still->z, gating_features()));
+        }
+        out.verdict = "no-significant-mismatch";
+        out.summary = fmt::format(
+            "No significant mismatch: {} {}. {} The force history's RMSE against the ensemble mean is {:.3g} N against a floor of "
+            "{:.3g} N, inside its gate. Nothing was fitted.",
+            still ? fmt::format("one feature alone, {}, lies beyond its own gate ({:+.2f}σ against {:.3g}σ under Student's t with {} "
+                                "degrees of freedom) but inside the {:.3g}σ that the largest of the {} features compared reaches by "
+                                "chance with the same {:g}σ tail probability (Šidák's correction), and",
+                                still->name, still->z, design::student_t_threshold(o.z_threshold, now - 1.0), now - 1, family_gate(),
+                                gating_features(), o.z_threshold)
+                  : fmt::format("{}; with {} seeds no feature leaves the band, and", was, now),
+            best_text,
+            still ? "A deviation a mechanism's signature accounts for counts at its own gate; one that none accounts for must pass "
+                    "the family-wise gate."
+                  : std::string(),
+            out.rmse_before_N, out.rmse_floor_N);
+        return finish();
+      }
+    }
     out.verdict = "unexplained";
     for (const auto* d : significant) out.unexplained_features.push_back(d->name);
     const double reduction = out.candidates.empty()                   ? 0.0

@@ -400,16 +400,33 @@ double t_two_sided_tail(double t, double nu) { return incomplete_beta(0.5 * nu, 
 
 }  // namespace
 
-double student_t_threshold(double z, double dof) {
-  if (!(dof >= 1.0)) return std::numeric_limits<double>::infinity();
-  const double p = std::erfc(z / std::sqrt(2.0));
-  double lo = z, hi = z;
+namespace {
+
+// The t with P(|T| ≥ t) = p, Student's t with dof degrees of freedom (bisection; t ≥ start).
+double t_two_sided_quantile(double p, double dof, double start) {
+  double lo = start, hi = start;
   while (t_two_sided_tail(hi, dof) > p) hi *= 2.0;
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
     (t_two_sided_tail(mid, dof) > p ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+double student_t_threshold(double z, double dof) {
+  if (!(dof >= 1.0)) return std::numeric_limits<double>::infinity();
+  return t_two_sided_quantile(std::erfc(z / std::sqrt(2.0)), dof, z);
+}
+
+// Šidák's correction (Z. Šidák 1967, J. Am. Stat. Assoc. 62, 626–633, eq. 2.4): each of m
+// independent tests at 1 − (1 − p)^(1/m) keeps the chance that any one passes by chance at p.
+double family_wise_t_threshold(double z, int features, double dof) {
+  if (!(dof >= 1.0)) return std::numeric_limits<double>::infinity();
+  const double p = std::erfc(z / std::sqrt(2.0));
+  const double each = features <= 1 ? p : -std::expm1(std::log1p(-p) / static_cast<double>(features));
+  return t_two_sided_quantile(each, dof, z);
 }
 
 std::vector<FeatureDeviation> compare_features(const std::vector<Feature>& obs, const FeatureStats& ens,

@@ -279,6 +279,20 @@ rampart_cli_test(diagnose-control 0 "verdict: no-significant-mismatch" PRESENT d
   ARGS diagnose ${tiny} diag-rec-control/force.csv --out diag-control --threads 2 --quiet --run-cache diag-cache)
 set_tests_properties(cli:diagnose-concealed-rolling cli:diagnose-control PROPERTIES FIXTURES_REQUIRED diag_recordings)
 set_tests_properties(cli:diagnose-control PROPERTIES DEPENDS cli:diagnose-concealed-rolling)
+# A lone deviation that no candidate explains: the control's force with a deposit 18 mm above the
+# runs' (about 9σ of five seeds, beyond the feature's 6.6σ gate, inside the 12σ that the largest of
+# the ten features compared reaches by chance, design::family_wise_t_threshold). With the band kept
+# at five seeds it is taken as chance, said in a warning; allowed to grow, ten seeds measure it at
+# 11σ, beyond the family-wise gate of ten seeds: `unexplained`. One candidate only, to stay cheap.
+rampart_cli_test(diagnose-lone-deviation 0 "verdict: no-significant-mismatch.*one feature alone, h_deposit_m, lies beyond its own gate \\(\\+[0-9.]+σ against 6.62σ.*Šidák.*warning: h_deposit_m lies at \\+[0-9.]+σ, beyond its own gate but inside the family-wise one"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --observed ${PROJECT_SOURCE_DIR}/tests/cli/observed-lone-deviation.json
+       --mechanisms restitution --max-seeds 5 --out diag-lone --threads 2 --quiet --run-cache diag-cache)
+rampart_cli_test(diagnose-lone-deviation-measured 0 "verdict: unexplained.*h_deposit_m higher than simulated.*Features left unexplained: h_deposit_m"
+  PRESENT diag-lone-measured/diagnosis.json PRESENT_REGEX "a lone deviation no candidate explains, h_deposit_m at [^\"]*the ensemble is extended from 5 to 10 seeds"
+  ARGS diagnose ${tiny} diag-rec-control/force.csv --observed ${PROJECT_SOURCE_DIR}/tests/cli/observed-lone-deviation.json
+       --mechanisms restitution --max-seeds 10 --out diag-lone-measured --threads 2 --quiet --run-cache diag-cache)
+set_tests_properties(cli:diagnose-lone-deviation cli:diagnose-lone-deviation-measured PROPERTIES FIXTURES_REQUIRED diag_recordings
+  DEPENDS cli:diagnose-control)
 # Without --run-cache a diagnosis keeps its runs in the user's cache folder ($XDG_CACHE_HOME/rampart/runs
 # here), and a second diagnosis of the scenario reuses them; --no-run-cache runs afresh; a default
 # folder that cannot be made is a warning (the runs are made and not kept), a named one an error.

@@ -228,6 +228,19 @@ TEST_CASE("Student's t threshold: the band from a few seeds is itself uncertain"
   CHECK(t4 < 7.2);
 }
 
+TEST_CASE("the family-wise gate: the largest of m deviations passes it by chance as one passes the plain gate") {
+  // One feature: the plain gate.
+  CHECK(design::family_wise_t_threshold(3.0, 1, 14.0) == doctest::Approx(design::student_t_threshold(3.0, 14.0)).epsilon(1e-12));
+  // 20 tests at a family-wise 5 %: each at 1 − 0.95^(1/20) = 0.0025614 (Šidák), z = 3.016 (normal law).
+  CHECK(design::family_wise_t_threshold(1.959964, 20, 1e7) == doctest::Approx(3.016).epsilon(1e-3));
+  // 5 tests, family-wise 1 − 0.99^5 (z = 1.96851): each at 1 %, t_10 = 3.169 (any t table).
+  CHECK(design::family_wise_t_threshold(1.968505, 5, 10.0) == doctest::Approx(3.169).epsilon(1e-3));
+  // More features or fewer seeds ask more.
+  CHECK(design::family_wise_t_threshold(3.0, 16, 14.0) > design::family_wise_t_threshold(3.0, 8, 14.0));
+  CHECK(design::family_wise_t_threshold(3.0, 16, 4.0) > design::family_wise_t_threshold(3.0, 16, 14.0));
+  CHECK(std::isinf(design::family_wise_t_threshold(3.0, 16, 0.0)));
+}
+
 TEST_CASE("comparing a recording with an ensemble: z in units of the combined scatter") {
   design::FeatureStats st;
   st.names = {"F_late_N", "h_deposit_m"};

@@ -93,6 +93,9 @@ std::vector<double> sensor_sigma(const std::vector<Feature>& observed, const For
 // itself uncertain, so the deviation of one record from an n-seed mean must reach
 // t_{n−1} rather than z (n = 5: 6.6 for 3σ; n = 20: 3.4).
 double student_t_threshold(double z_normal, double dof);
+// The same for the largest of `features` deviations: the gate that one of them passes by chance
+// with the tail probability of z_normal alone (Šidák), e.g. 16 features, 15 seeds: 5.1 for 3σ.
+double family_wise_t_threshold(double z_normal, int features, double dof);
 
 // significant: |z| ≥ student_t_threshold(z_threshold, n − 1) of the feature's seed count n.
 // The smallest σ a comparison uses: 0.01 % of the value. A feature every seed gives alike (all
