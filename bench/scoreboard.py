@@ -75,7 +75,12 @@ def label_of(name):
     m, v = peer[name]["mechanism"], peer[name]["value"]
     if m is None:
         return None, None, f"none ({name})"
-    return m, v, f"{m.replace('_', ' ')} {v:g} ({name})"
+    # The deck's value beside the concealed one, as the draws' labels give it (SCENARIO.md).
+    deck = {"rolling_resistance": ("rolling resistance", "none"), "sidewall_friction": ("side-wall friction", "frictionless"),
+            "basal_friction": ("basal friction", "0.4"), "particle_friction": ("particle friction", "0.4"),
+            "restitution": ("restitution", "0.5"), "cohesion": ("cohesion", "none")}
+    what, was = deck.get(m, (m.replace("_", " "), "?"))
+    return m, v, f"{what} {v:g} ({was}; {name})"
 
 
 def fmt(v):
