@@ -118,7 +118,7 @@ def table(rows):
              "|---|---|---|---|---|"]
     groups = collections.OrderedDict()
     for r in rows:
-        groups.setdefault(r["effect"].split(" (")[0] if r["mech"] is None else r["effect"], []).append(r)
+        groups.setdefault("none (controls: the peer's and other packings)" if r["mech"] is None else r["effect"], []).append(r)
     for eff, rs in groups.items():
         ok = [r for r in rs if r["right"]]
         wrong = "; ".join(f"{r['name']}: {r['verdict']}" + (f", {r['fitted']} {r['value']}" if r["fitted"] != "—" else "")
