@@ -1871,7 +1871,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         }
         out.verdict = "no-significant-mismatch";
         out.summary = fmt::format(
-            "No significant mismatch: {} {}. {} The force history's RMSE against the ensemble mean is {:.3g} N against a floor of "
+            "No significant mismatch: {} {}. {}The force history's RMSE against the ensemble mean is {:.3g} N against a floor of "
             "{:.3g} N, inside its gate. Nothing was fitted.",
             still ? fmt::format("one feature alone, {}, lies beyond its own gate ({:+.2f}σ against {:.3g}σ under Student's t with {} "
                                 "degrees of freedom) but inside the {:.3g}σ that the largest of the {} features compared reaches by "
@@ -1881,7 +1881,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
                   : fmt::format("{}; with {} seeds no feature leaves the band, and", was, now),
             best_text,
             still ? "A deviation a mechanism's signature accounts for counts at its own gate; one that none accounts for must pass "
-                    "the family-wise gate."
+                    "the family-wise gate. "
                   : std::string(),
             out.rmse_before_N, out.rmse_floor_N);
         return finish();
