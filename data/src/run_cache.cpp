@@ -1,7 +1,6 @@
 #include <rampart/data/run_cache.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <vector>
