@@ -1820,6 +1820,12 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     // of 3.64σ, no candidate reducing χ² by more than 4 — `unexplained`. So a lone deviation counts
     // only beyond the family-wise gate (design::family_wise_t_threshold: 5.1σ for 16 features and
     // 15 seeds), and is undecided inside it while the band can grow, as in step 1.
+    // The best candidate's χ² reduction: from its confirmed re-run where there is one, else the screening's.
+    const auto best_reduction = [&] {
+      if (out.candidates.empty()) return 0.0;
+      const auto& top = out.candidates.front();
+      return top.confirmed_chi2 ? out.chi2_nominal - *top.confirmed_chi2 : top.delta_chi2;
+    };
     const auto gating_features = [&] {
       int m = 0;
       for (const auto& d : out.before) m += d.gates && std::isfinite(d.z) ? 1 : 0;
@@ -1862,8 +1868,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
         const std::string best_text =
             best.empty() ? std::string("no candidate was screened")
                          : fmt::format("no candidate explains it (the best, {}, reduces χ² by only {:.3g}; 9 would be a 3σ effect)",
-                                       best.front().mechanism,
-                                       best.front().confirmed_chi2 ? out.chi2_nominal - *best.front().confirmed_chi2 : best.front().delta_chi2);
+                                       best.front().mechanism, best_reduction());
         if (still) {
           out.warnings.push_back(fmt::format("{} lies at {:+.2f}σ, beyond its own gate but inside the family-wise one: taken as chance "
                                              "among {} features; if it matters, test it with more seeds (--max-seeds)",
@@ -1889,9 +1894,7 @@ DiagnosisResult run_diagnosis(const Scenario& sc, const Recording& rec_in, JobRu
     }
     out.verdict = "unexplained";
     for (const auto* d : significant) out.unexplained_features.push_back(d->name);
-    const double reduction = out.candidates.empty()                   ? 0.0
-                             : out.candidates.front().confirmed_chi2 ? out.chi2_nominal - *out.candidates.front().confirmed_chi2
-                                                                     : out.candidates.front().delta_chi2;
+    const double reduction = best_reduction();
     out.summary = fmt::format("The recording departs from the simulation: {}. No candidate mechanism explains it: the best, {}, {}. "
                               "Features left unexplained: {}.",
                               where_text(), out.candidates.empty() ? "none" : out.candidates.front().mechanism,
