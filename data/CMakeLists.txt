@@ -39,6 +39,7 @@ add_library(rampart_data
   src/design_run.cpp
   src/job_runner.cpp
   src/recording.cpp
+  src/diagnosis_mechanisms.cpp
   src/diagnosis_run.cpp
   src/run_cache.cpp
   src/vtk_snapshot.cpp
