@@ -10,7 +10,7 @@
 # recording whose diagnosis.json is there already is not diagnosed again (remove the folder, or
 # SCOREBOARD_AGAIN=1). The ensembles and the signatures do not depend on the recording, so every
 # diagnosis shares one run cache (SCOREBOARD_RUN_CACHE, default $SCOREBOARD_OUT/run-cache): the
-# first pays for them, the others reuse them. Cold, all 43 take 8–11 hours on two cores; the
+# first pays for them, the others reuse them. Cold, all 49 take 9–13 hours on two cores; the
 # seven controls alone, after any other, about a minute each.
 set -euo pipefail
 export OMP_WAIT_POLICY=passive
